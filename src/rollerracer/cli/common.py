@@ -1,0 +1,97 @@
+"""Options shared by the commands and the helpers that interpret them."""
+
+from __future__ import annotations
+
+import argparse
+import math
+
+from ..errors import InvalidParameterError
+from ..io import load_config, parse_set
+from ..presets import Preset, preset, preset_names
+
+__all__ = [
+    "add_problem_options",
+    "resolve_problem",
+    "positive_int",
+    "positive_float",
+    "format_number",
+]
+
+
+def add_problem_options(parser: argparse.ArgumentParser) -> None:
+    """Add ``--preset``, ``--config``, ``--set`` and ``--t-end``, which define the problem."""
+    group = parser.add_argument_group(
+        "problem",
+        "The problem is a preset, then the values of --config, then the --set items, then "
+        "--t-end, each overriding the previous ones.",
+    )
+    group.add_argument(
+        "--preset", metavar="NAME", default="fig3",
+        help=f"start from this preset (default: fig3); one of {', '.join(preset_names())}",
+    )  # fmt: skip
+    group.add_argument(
+        "--config", metavar="FILE.toml",
+        help="TOML file with [params], [control], [initial] tables and t_end (the layout of "
+        "the preset files); the keys it gives replace those of the preset",
+    )  # fmt: skip
+    group.add_argument(
+        "--set", metavar="KEY=VALUE", action="append", default=[], dest="set_items",
+        help="change one value, e.g. --set alpha=1.5 --set k1=0.1 (repeatable); keys: the "
+        "parameters J1 J2 M c1 c2 delta eps k1 k2 b1 b2, the control alpha Omega beta, the "
+        "initial state v1_0 psi_0 x_0 y_0, and t_end",
+    )  # fmt: skip
+    group.add_argument(
+        "--t-end", metavar="T", type=float, default=None,
+        help="end of the time span (> 0); the run starts at t = 0 (default: the preset's)",
+    )  # fmt: skip
+
+
+def resolve_problem(args: argparse.Namespace) -> Preset:
+    """The problem the options describe: preset, then --config, then --set, then --t-end.
+
+    Raises:
+        ConfigError: unknown preset, bad config file or unknown --set key.
+        InvalidParameterError: an invalid value, e.g. --t-end <= 0 (quoted in the message).
+    """
+    problem = preset(args.preset)
+    if getattr(args, "config", None):
+        problem = problem.with_config(load_config(args.config))
+    if getattr(args, "set_items", None):
+        problem = problem.with_overrides(parse_set(args.set_items))
+    t_end = getattr(args, "t_end", None)
+    if t_end is not None:
+        if not (math.isfinite(t_end) and t_end > 0):
+            raise InvalidParameterError(f"--t-end must be a finite number > 0, got {t_end!r}")
+        problem = problem.with_overrides({"t_end": t_end})
+    return problem
+
+
+def positive_int(minimum: int = 1):
+    """An argparse ``type`` accepting integers >= ``minimum``."""
+
+    def parse(text: str) -> int:
+        try:
+            value = int(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"expected an integer, got {text!r}") from None
+        if value < minimum:
+            raise argparse.ArgumentTypeError(f"must be >= {minimum}, got {value}")
+        return value
+
+    return parse
+
+
+def positive_float(text: str) -> float:
+    """An argparse ``type`` accepting finite floats > 0."""
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a number, got {text!r}") from None
+    if not (math.isfinite(value) and value > 0):
+        raise argparse.ArgumentTypeError(f"must be a finite number > 0, got {text!r}")
+    return value
+
+
+def format_number(value: float) -> str:
+    """A float in a short readable form (up to 10 significant digits)."""
+    return f"{value:.10g}"

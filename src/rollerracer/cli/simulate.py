@@ -1,0 +1,113 @@
+"""``rollerracer simulate``: integrate one run and write it or summarise it."""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+from ..errors import OutputError
+from ..io import check_writable
+from .common import (
+    add_problem_options,
+    format_number,
+    positive_float,
+    positive_int,
+    resolve_problem,
+)
+
+HELP = "integrate one run and write the trajectory (CSV or NetCDF) or print a summary"
+
+METHODS = ("DOP853", "RK45", "RK23", "Radau", "BDF", "LSODA")
+ENGINES = ("ode", "periodic", "auto")
+SUFFIXES = (".csv", ".nc")
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:
+    """Add the ``simulate`` command."""
+    parser = subparsers.add_parser(
+        "simulate",
+        help=HELP,
+        description="Integrate the reduced equation (2.6) for v1 with the reconstruction "
+        "(2.7) of the planar motion from t = 0 to t_end, and write the columns t, phi, dphi, "
+        "v1, v2, omega, psi, x, y, lambda1, lambda2 at evenly spaced times.",
+        epilog="Example: rollerracer simulate --preset fig3 --t-end 100 --out t.csv",
+    )
+    add_problem_options(parser)
+    group = parser.add_argument_group("integration and output")
+    group.add_argument(
+        "--samples", metavar="N", type=positive_int(2), default=2001,
+        help="number of evenly spaced output times from 0 to t_end inclusive (default: 2001)",
+    )  # fmt: skip
+    group.add_argument(
+        "--rtol", metavar="R", type=positive_float, default=1e-10,
+        help="relative tolerance of the integrator (default: 1e-10)",
+    )  # fmt: skip
+    group.add_argument(
+        "--atol", metavar="A", type=positive_float, default=1e-12,
+        help="absolute tolerance of the integrator (default: 1e-12)",
+    )  # fmt: skip
+    group.add_argument(
+        "--method", choices=METHODS, default="DOP853",
+        help="SciPy integration method (default: DOP853)",
+    )  # fmt: skip
+    group.add_argument(
+        "--engine", choices=ENGINES, default="ode",
+        help="'ode': one integration over the whole span; 'periodic': integrate one period "
+        "and use the linearity of (2.6) for the others; 'auto': let the library choose "
+        "(default: ode)",
+    )  # fmt: skip
+    group.add_argument(
+        "--out", metavar="FILE", type=Path, default=None,
+        help="write the trajectory to FILE.csv (header line of column names) or FILE.nc "
+        "(NetCDF); without --out print a short summary",
+    )  # fmt: skip
+    parser.set_defaults(func=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    """Resolve the problem, check the output path, integrate, write or summarise."""
+    problem = resolve_problem(args)
+    if args.out is not None:
+        if args.out.suffix.lower() not in SUFFIXES:
+            suffix = args.out.suffix or "(none)"
+            raise OutputError(
+                f"cannot write {str(args.out)!r}: unknown file type {suffix!r}; use .csv or .nc"
+            )
+        check_writable(args.out)  # fail before a long integration, not after
+
+    from ..simulate import simulate
+
+    traj = simulate(
+        problem.params,
+        problem.control,
+        problem.t_end,
+        **problem.initial,
+        rtol=args.rtol,
+        atol=args.atol,
+        samples=args.samples,
+        method=args.method,
+        engine=args.engine,
+    )
+    if args.out is not None:
+        traj.save(args.out)
+        print(f"wrote {len(traj.t)} rows x {len(traj.columns)} columns to {args.out}")
+        return 0
+
+    fmt = format_number
+    print(f"preset:  {problem.name} ({problem.figure})")
+    print("params:  " + " ".join(f"{k}={fmt(v)}" for k, v in problem.params.as_dict().items()))
+    control = problem.control.as_dict()
+    print(
+        f"control: {control.pop('kind')} "
+        + " ".join(f"{k}={v if isinstance(v, list) else fmt(v)}" for k, v in control.items())
+    )
+    print("initial: " + " ".join(f"{k}={fmt(v)}" for k, v in problem.initial.items()))
+    print(
+        f"t_end:   {fmt(problem.t_end)}  samples={len(traj.t)}  engine={traj.engine}  "
+        f"method={traj.method}  rtol={traj.rtol:g}  atol={traj.atol:g}  nfev={traj.nfev}"
+    )
+    print(
+        f"final:   v1={fmt(traj.v1[-1])}  psi={fmt(traj.psi[-1])}  x={fmt(traj.x[-1])}  "
+        f"y={fmt(traj.y[-1])}"
+    )
+    return 0

@@ -1,0 +1,225 @@
+"""Configuration files, ``--set`` items and atomic writes.
+
+A configuration is a TOML file with the layout of the preset files (``presets/*.toml``)::
+
+    t_end = 100.0
+    [params]    # ReducedParams fields: J1, J2, M, c1, c2, delta, eps, k1, k2, b1, b2
+    [control]   # kind = "harmonic" (alpha, Omega, beta) or "fourier" (Omega, a0, cos, sin)
+    [initial]   # v1_0, psi_0, x_0, y_0
+
+plus the optional descriptive strings ``name``, ``figure``, ``source`` and ``description``, so
+that every preset file is itself a valid configuration. Unknown sections or keys are errors
+listing the allowed ones: a misspelt key must never be silently ignored.
+
+Results are written to a temporary file in the destination folder and renamed over the
+destination with :func:`os.replace`, so a failed or interrupted write leaves nothing behind.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import dataclasses
+import os
+import tempfile
+import tomllib
+from collections.abc import Callable, Iterable, Iterator, Mapping
+from pathlib import Path
+from typing import IO, Any
+
+from .control import CONTROL_KEYS
+from .errors import ConfigError, OutputError
+from .params import ReducedParams
+
+__all__ = [
+    "SECTIONS",
+    "TEXT_KEYS",
+    "INITIAL_KEYS",
+    "PARAM_KEYS",
+    "load_config",
+    "loads_config",
+    "parse_set",
+    "atomic_path",
+    "atomic_open",
+    "atomic_write",
+    "check_writable",
+]
+
+#: Tables of a configuration file.
+SECTIONS: tuple[str, ...] = ("params", "control", "initial")
+#: Descriptive top-level strings (used by the preset files).
+TEXT_KEYS: tuple[str, ...] = ("name", "figure", "source", "description")
+#: Keys of the ``[initial]`` table.
+INITIAL_KEYS: tuple[str, ...] = ("v1_0", "psi_0", "x_0", "y_0")
+#: Keys of the ``[params]`` table.
+PARAM_KEYS: tuple[str, ...] = tuple(f.name for f in dataclasses.fields(ReducedParams))
+
+_TOP_LEVEL: tuple[str, ...] = (*TEXT_KEYS, "t_end", *SECTIONS)
+
+
+def _unknown(keys: Iterable[str], allowed: Iterable[str], what: str, where: str) -> None:
+    allowed = tuple(allowed)
+    unknown = [k for k in keys if k not in allowed]
+    if unknown:
+        raise ConfigError(
+            f"{where}: unknown {what} {', '.join(map(repr, unknown))}; "
+            f"allowed: {', '.join(allowed)}"
+        )
+
+
+def validate_config(data: Mapping[str, Any], where: str = "config") -> dict[str, Any]:
+    """Check the sections and keys of a parsed configuration and return it as a dict.
+
+    Only the structure is checked here; values are validated when the parameter and control
+    objects are built.
+
+    Raises:
+        ConfigError: unknown or misplaced sections or keys (the message lists the allowed ones).
+    """
+    _unknown(data, _TOP_LEVEL, "top-level key(s)", where)
+    for section in SECTIONS:
+        if section in data and not isinstance(data[section], Mapping):
+            raise ConfigError(f"{where}: [{section}] must be a table, got {data[section]!r}")
+    for key in TEXT_KEYS:
+        if key in data and not isinstance(data[key], str):
+            raise ConfigError(f"{where}: {key} must be a string, got {data[key]!r}")
+    _unknown(data.get("params", {}), PARAM_KEYS, "key(s) in [params]", where)
+    _unknown(data.get("initial", {}), INITIAL_KEYS, "key(s) in [initial]", where)
+    control = data.get("control", {})
+    kind = control.get("kind", "harmonic")
+    if kind not in CONTROL_KEYS:
+        raise ConfigError(
+            f"{where}: unknown control kind {kind!r}; allowed kinds: {', '.join(CONTROL_KEYS)}"
+        )
+    _unknown(control, CONTROL_KEYS[kind], f"key(s) in [control] of kind {kind!r}", where)
+    return {k: (dict(v) if isinstance(v, Mapping) else v) for k, v in data.items()}
+
+
+def loads_config(text: str, where: str = "<string>") -> dict[str, Any]:
+    """Parse and check a configuration given as TOML text (``where`` names it in errors)."""
+    try:
+        data = tomllib.loads(text)
+    except tomllib.TOMLDecodeError as exc:
+        raise ConfigError(f"{where}: malformed TOML: {exc}") from None
+    return validate_config(data, where)
+
+
+def load_config(path: str | os.PathLike[str]) -> dict[str, Any]:
+    """Read and check a TOML configuration file.
+
+    Returns:
+        The parsed file as a dict with the optional keys ``params``, ``control``, ``initial``
+        (dicts), ``t_end`` and the descriptive strings.
+
+    Raises:
+        ConfigError: the file cannot be read, is not valid TOML (the message names the file and
+            quotes tomllib's message) or has unknown sections or keys.
+    """
+    path = Path(path)
+    try:
+        text = path.read_text(encoding="utf-8")
+    except OSError as exc:
+        raise ConfigError(f"cannot read config file {str(path)!r}: {exc.strerror or exc}") from None
+    except UnicodeDecodeError as exc:
+        raise ConfigError(f"config file {str(path)!r} is not UTF-8 text: {exc}") from None
+    return loads_config(text, where=f"config file {str(path)!r}")
+
+
+def parse_set(items: Iterable[str]) -> dict[str, float]:
+    """Parse ``KEY=VALUE`` items (as given to ``--set``) into ``{key: float(value)}``.
+
+    Later items override earlier ones. Whether a key is allowed is decided by the consumer
+    (:meth:`rollerracer.presets.Preset.with_overrides`), which lists the allowed keys.
+
+    Raises:
+        ConfigError: an item has no ``=``, an empty key, or a value that is not a number; the
+            message quotes the item.
+    """
+    result: dict[str, float] = {}
+    for item in items:
+        key, sep, value = item.partition("=")
+        key = key.strip()
+        if not sep or not key:
+            raise ConfigError(f"--set expects KEY=VALUE, got {item!r}")
+        try:
+            result[key] = float(value)
+        except ValueError:
+            raise ConfigError(f"--set {item!r}: value {value.strip()!r} is not a number") from None
+    return result
+
+
+def check_writable(path: str | os.PathLike[str]) -> Path:
+    """Fail early, before any long computation, if ``path`` cannot be written.
+
+    Raises:
+        OutputError: the folder does not exist, is not a folder or is not writable, or ``path``
+            is itself a folder; the message quotes the path.
+    """
+    path = Path(path)
+    folder = path.parent
+    if path.is_dir():
+        raise OutputError(f"cannot write {str(path)!r}: it is a folder")
+    if not folder.is_dir():
+        raise OutputError(f"cannot write {str(path)!r}: folder {str(folder)!r} does not exist")
+    if not os.access(folder, os.W_OK | os.X_OK):
+        raise OutputError(f"cannot write {str(path)!r}: folder {str(folder)!r} is not writable")
+    return path
+
+
+def _umask() -> int:
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask
+
+
+@contextlib.contextmanager
+def atomic_path(path: str | os.PathLike[str]) -> Iterator[Path]:
+    """Yield a temporary path beside ``path``; on success rename it to ``path``.
+
+    On any exception the temporary file is removed and ``path`` is left untouched, so no partial
+    file is ever visible under the destination name.
+
+    Raises:
+        OutputError: the destination cannot be written (quotes the path), including an OSError
+            raised while writing.
+    """
+    path = check_writable(path)
+    try:
+        fd, tmp_name = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    except OSError as exc:
+        raise OutputError(f"cannot write {str(path)!r}: {exc.strerror or exc}") from None
+    os.close(fd)
+    tmp = Path(tmp_name)
+    try:
+        yield tmp
+        os.chmod(tmp, 0o666 & ~_umask())
+        os.replace(tmp, path)
+    except OSError as exc:
+        tmp.unlink(missing_ok=True)
+        if isinstance(exc, OutputError):
+            raise
+        raise OutputError(f"cannot write {str(path)!r}: {exc.strerror or exc}") from None
+    except BaseException:
+        tmp.unlink(missing_ok=True)
+        raise
+
+
+@contextlib.contextmanager
+def atomic_open(
+    path: str | os.PathLike[str], mode: str = "w", encoding: str | None = "utf-8"
+) -> Iterator[IO[Any]]:
+    """Open a temporary file beside ``path`` for writing; rename it to ``path`` on success."""
+    if "b" in mode:
+        encoding = None
+    with atomic_path(path) as tmp, open(tmp, mode, encoding=encoding) as fh:
+        yield fh
+
+
+def atomic_write(path: str | os.PathLike[str], writer: Callable[[Path], object]) -> Path:
+    """Call ``writer(tmp_path)`` to write a temporary file, then rename it to ``path``.
+
+    Returns:
+        ``path`` as a :class:`~pathlib.Path`.
+    """
+    with atomic_path(path) as tmp:
+        writer(tmp)
+    return Path(path)

@@ -1,0 +1,212 @@
+"""Named parameter sets, one per figure panel of the paper.
+
+Each preset lives in ``presets/<name>.toml`` (a valid configuration file, see
+:mod:`rollerracer.io`) and cites its figure and caption. The parameters are those printed in
+the captions and panels (see ``paper-figures.md`` of the project): b1 = b2 = 0 and k1 = k2 = 0
+where a caption gives none; where a panel and its caption disagree the panel wins and the file
+says so (fig4b: β = 3π/2; fig10a-c: α and β as labelled on each panel).
+
+Initial state: every run starts from rest, v1(0) = ψ(0) = x(0) = y(0) = 0. The captions say
+"t = 0, v2 = 0", but v2 is not free: the constraints give v2 = -c1 ω with
+ω = -(v1 sin φ + c2 φ') / S1, S1 = c1 cos φ + c2. At t = 0 with β = 0, φ = 0 and φ' = αΩ, so
+v2(0) = c1 c2 α Ω / (c1 + c2) ≠ 0 whatever v1(0) is: "v2 = 0" cannot hold. (For β ≠ 0 it
+would need the moving start v1(0) = -c2 α Ω / sin β.) The text says the racer "starts from
+rest", which we read as v1(0) = 0 for every preset.
+
+The time spans ``t_end`` are not printed in the paper; the defaults cover the span of each
+panel's axis (or of the motion described) and can be changed with ``--t-end``.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import functools
+import re
+import types
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from importlib import resources
+from typing import Any
+
+from .control import Control, control_from_mapping
+from .errors import ConfigError, InvalidParameterError
+from .io import INITIAL_KEYS, PARAM_KEYS, loads_config, validate_config
+from .params import ReducedParams, _as_float
+
+__all__ = ["Preset", "preset", "preset_names", "override_keys"]
+
+
+def _check_t_end(value: Any) -> float:
+    t_end = _as_float("t_end", value)
+    if not t_end > 0:
+        raise InvalidParameterError(f"t_end must be > 0, got {t_end!r}")
+    return t_end
+
+
+def override_keys(control: Control) -> tuple[str, ...]:
+    """The flat keys accepted by :meth:`Preset.with_overrides` for a preset with ``control``.
+
+    All ReducedParams fields, the scalar fields of the control (alpha, Omega, beta for a
+    harmonic control; Omega, a0 for a Fourier one), the initial-state keys and ``t_end``.
+    """
+    scalars = tuple(
+        k for k, v in control.as_dict().items() if k != "kind" and not isinstance(v, list)
+    )
+    return (*PARAM_KEYS, *scalars, *INITIAL_KEYS, "t_end")
+
+
+@dataclass(frozen=True)
+class Preset:
+    """A complete problem: parameters, control, initial state and time span, with its source.
+
+    Attributes:
+        name: short name (``fig3`` ...), the file name of the preset.
+        figure: the figure panel it reproduces (``"Fig. 3"``).
+        source: citation of the figure and its caption.
+        description: one line on what the run shows.
+        params: the reduced parameters.
+        control: the prescribed hinge angle φ(t).
+        initial: read-only mapping with keys v1_0, psi_0, x_0, y_0, ready for
+            ``simulate(..., **preset.initial)``.
+        t_end: end of the time span (> 0); the runs start at t = 0.
+    """
+
+    name: str
+    figure: str
+    source: str
+    description: str
+    params: ReducedParams
+    control: Control
+    initial: Mapping[str, float] = field(hash=False)
+    t_end: float
+
+    def __post_init__(self) -> None:
+        initial = dict(self.initial)
+        unknown = [k for k in initial if k not in INITIAL_KEYS]
+        if unknown:
+            raise ConfigError(
+                f"unknown initial key(s) {', '.join(map(repr, unknown))}; "
+                f"allowed keys: {', '.join(INITIAL_KEYS)}"
+            )
+        values = {k: _as_float(k, initial.get(k, 0.0)) for k in INITIAL_KEYS}
+        object.__setattr__(self, "initial", types.MappingProxyType(values))
+        object.__setattr__(self, "t_end", _check_t_end(self.t_end))
+
+    def with_overrides(self, mapping: Mapping[str, Any]) -> Preset:
+        """Apply flat ``--set``-style overrides such as ``{"alpha": 1.5, "t_end": 300}``.
+
+        Raises:
+            ConfigError: an unknown key; the message lists the allowed ones
+                (see :func:`override_keys`).
+            InvalidParameterError: a new value is invalid.
+        """
+        allowed = override_keys(self.control)
+        unknown = [k for k in mapping if k not in allowed]
+        if unknown:
+            raise ConfigError(
+                f"unknown key(s) {', '.join(map(repr, unknown))}; "
+                f"allowed keys: {', '.join(allowed)}"
+            )
+        params = {k: v for k, v in mapping.items() if k in PARAM_KEYS}
+        control = {k: v for k, v in mapping.items() if k in self.control.as_dict()}
+        initial = {k: v for k, v in mapping.items() if k in INITIAL_KEYS}
+        return dataclasses.replace(
+            self,
+            params=self.params.replace(**params) if params else self.params,
+            control=(
+                control_from_mapping({**self.control.as_dict(), **control})
+                if control
+                else self.control
+            ),
+            initial={**self.initial, **initial},
+            t_end=mapping.get("t_end", self.t_end),
+        )
+
+    def with_config(self, config: Mapping[str, Any]) -> Preset:
+        """Layer a configuration (as returned by :func:`rollerracer.io.load_config`) on top.
+
+        Keys present in the configuration replace those of the preset; the others are kept. A
+        ``[control]`` table without ``kind``, or of the same kind, changes only the keys it
+        gives; one of another kind replaces the control entirely.
+        """
+        config = validate_config(config)
+        changes: dict[str, Any] = {
+            k: config[k] for k in ("name", "figure", "source", "description") if k in config
+        }
+        if "params" in config:
+            changes["params"] = ReducedParams.from_mapping(
+                {**self.params.as_dict(), **config["params"]}
+            )
+        if "control" in config:
+            new = dict(config["control"])
+            old = self.control.as_dict()
+            kind = new.setdefault("kind", old["kind"])
+            changes["control"] = control_from_mapping(
+                {**old, **new} if kind == old["kind"] else new
+            )
+        if "initial" in config:
+            changes["initial"] = {**self.initial, **config["initial"]}
+        if "t_end" in config:
+            changes["t_end"] = config["t_end"]
+        return dataclasses.replace(self, **changes)
+
+    def as_config(self) -> dict[str, Any]:
+        """This preset as a configuration dict (the layout of the preset files)."""
+        return {
+            "name": self.name,
+            "figure": self.figure,
+            "source": self.source,
+            "description": self.description,
+            "t_end": self.t_end,
+            "params": self.params.as_dict(),
+            "control": self.control.as_dict(),
+            "initial": dict(self.initial),
+        }
+
+
+def _natural_key(name: str) -> tuple[Any, ...]:
+    return tuple(int(p) if p.isdigit() else p for p in re.split(r"(\d+)", name))
+
+
+def _preset_dir() -> Any:
+    return resources.files("rollerracer").joinpath("presets")
+
+
+@functools.cache
+def preset_names() -> tuple[str, ...]:
+    """Names of the shipped presets in natural order (fig3, fig4a, ..., fig10c)."""
+    names = [p.name[: -len(".toml")] for p in _preset_dir().iterdir() if p.name.endswith(".toml")]
+    return tuple(sorted(names, key=_natural_key))
+
+
+def _from_config(config: Mapping[str, Any], where: str) -> Preset:
+    for key in ("name", "figure", "source", "description", "t_end", "params", "control"):
+        if key not in config:
+            raise ConfigError(f"{where}: missing key {key!r}")
+    return Preset(
+        name=config["name"],
+        figure=config["figure"],
+        source=config["source"],
+        description=config["description"],
+        params=ReducedParams.from_mapping(config["params"]),
+        control=control_from_mapping(config["control"]),
+        initial=config.get("initial", {}),
+        t_end=config["t_end"],
+    )
+
+
+@functools.cache
+def preset(name: str) -> Preset:
+    """The preset called ``name`` (see :func:`preset_names`).
+
+    Raises:
+        ConfigError: unknown name; the message lists the available ones.
+    """
+    if name not in preset_names():
+        raise ConfigError(f"unknown preset {name!r}; available: {', '.join(preset_names())}")
+    where = f"preset file {name}.toml"
+    text = _preset_dir().joinpath(f"{name}.toml").read_text(encoding="utf-8")
+    result = _from_config(loads_config(text, where), where)
+    if result.name != name:
+        raise ConfigError(f"{where}: its name is {result.name!r}, expected {name!r}")
+    return result
