@@ -1,0 +1,1 @@
+"""Symbolic derivation of the Roller Racer's equations (SymPy; never imported at package import)."""

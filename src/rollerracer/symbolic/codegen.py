@@ -1,0 +1,98 @@
+"""Generate ``rollerracer/_generated.py``: the derived equations as vectorised numpy code.
+
+Run ``python -m rollerracer.symbolic.codegen`` after changing the derivation; the test
+``tests/symbolic/test_codegen.py`` regenerates the source and checks that the committed
+module is identical, so the numbers the package computes always come from the derivation.
+
+Each generated function takes ``phi`` (any array shape) and the reduced parameters (scalars
+or arrays that broadcast with ``phi``) and returns the phi-dependent coefficients of one
+quantity, in the monomial order given by the matching ``*_TERMS`` tuple:
+``quantity = sum(coef * v1**i * dphi**j * ddphi**k for (i, j, k), coef in zip(TERMS, coefs))``.
+"""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+import sympy as sp
+from sympy.printing.numpy import NumPyPrinter
+
+from .quasi_velocity import derive
+from .reduction import ReducedEquations, Structure, reduce_derivation
+from .symbols import REDUCED, phi
+
+HEADER = '''"""Derived equations of the Roller Racer as numpy code. GENERATED FILE: do not edit.
+
+Written by ``python -m rollerracer.symbolic.codegen`` from the derivation in
+``rollerracer/symbolic/quasi_velocity.py`` (quasi-velocities with multipliers, reduced to
+the paper's parameters).  Each ``*_coefficients`` function returns the coefficients of the
+monomials v1**i * dphi**j * ddphi**k listed in the matching ``*_TERMS`` tuple.
+"""
+
+# ruff: noqa: E501
+
+import numpy
+'''
+
+ARGUMENTS = ", ".join(s.name for s in REDUCED)
+
+
+def _function_source(name: str, structure: Structure) -> str:
+    terms = sorted(structure, reverse=True)
+    expressions = [structure[t] for t in terms]
+    replacements, reduced = sp.cse(expressions, symbols=sp.numbered_symbols("x"))
+    printer = NumPyPrinter({"fully_qualified_modules": True})
+    lines = [
+        f"{name.upper()}_TERMS = {tuple(terms)!r}",
+        "",
+        "",
+        f"def {name}_coefficients(phi, {ARGUMENTS}):",
+        f'    """Coefficients of {name} for the monomials {name.upper()}_TERMS."""',
+        "    phi = numpy.asarray(phi, dtype=float)",
+    ]
+    for symbol, expression in replacements:
+        lines.append(f"    {symbol} = {printer.doprint(expression)}")
+    outputs = []
+    for original, expression in zip(expressions, reduced, strict=True):
+        code = printer.doprint(expression)
+        # a coefficient free of phi must still broadcast to the shape of phi
+        outputs.append(code if original.has(phi) else f"({code}) + 0.0 * phi")
+    lines.append("    return (")
+    lines.extend(f"        {code}," for code in outputs)
+    lines.append("    )")
+    return "\n".join(lines)
+
+
+def generate_source(equations: ReducedEquations | None = None) -> str:
+    """The full text of ``_generated.py`` (runs the derivation unless given one)."""
+    equations = equations or reduce_derivation(derive())
+    parts = [HEADER.rstrip()]
+    for name in ("dv1", "lambda1", "lambda2"):
+        parts.append(_function_source(name, getattr(equations, name)))
+    return "\n\n\n".join(parts) + "\n"
+
+
+def generated_path() -> Path:
+    """Where the committed generated module lives."""
+    return Path(__file__).resolve().parent.parent / "_generated.py"
+
+
+def main(argv: list[str] | None = None) -> None:
+    """Write (or with --check, compare) the generated module."""
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--check", action="store_true", help="fail if the file differs")
+    args = parser.parse_args(argv)
+    source = generate_source()
+    path = generated_path()
+    if args.check:
+        if path.read_text() != source:
+            raise SystemExit(f"{path.name} is out of date; run python -m {__spec__.name}")
+        return
+    tmp = path.with_suffix(".tmp")
+    tmp.write_text(source)
+    tmp.replace(path)
+
+
+if __name__ == "__main__":
+    main()

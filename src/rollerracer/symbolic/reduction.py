@@ -1,0 +1,101 @@
+"""Pass from the physical parameters to the paper's reduced ones, and split by structure.
+
+The derived v1', lambda1, lambda2 contain the masses, lengths and central moments.  The
+substitution below replaces (I1, I2, a2, a1, m1) by (J1, J2, delta, eps, M); if the result
+still contained m2 the equations would not depend on the reduced parameters alone — the
+tests check that it does not.  Afterwards each quantity is split into monomials
+v1**i * dphi**j * ddphi**k with coefficients that are functions of phi only, the form
+(2.5) of the paper and the form the numeric code and the per-period engine use.
+
+:func:`depends_on_mass_split` is the exact check behind that shortcut.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import sympy as sp
+
+from .quasi_velocity import Derivation
+from .symbols import (
+    I1,
+    I2,
+    J1,
+    J2,
+    M,
+    a1,
+    a2,
+    c1,
+    c2,
+    ddphi,
+    delta,
+    dphi,
+    eps,
+    m1,
+    m2,
+    phi,
+    v1,
+)
+
+#: exponents (i, j, k) of v1**i * dphi**j * ddphi**k -> coefficient depending on phi only
+Structure = dict[tuple[int, int, int], sp.Expr]
+
+
+def to_reduced(expr: sp.Expr) -> sp.Expr:
+    """Rewrite an expression in the physical parameters with J1, J2, M, delta, eps."""
+    expr = expr.subs(I1, J1 - I2 - m1 * a1**2 - m2 * (a2**2 + c1**2 - c2**2))
+    expr = expr.subs(I2, J2 - m2 * (a2**2 - c2**2))
+    expr = expr.subs(a2, (delta + c2 * a1 * m1) / (c1 * m2))
+    expr = expr.subs(a1, (eps + c1 * m2) / m1)
+    expr = expr.subs(m1, M - m2)
+    # What is left no longer depends on m2 (a rational identity that needs
+    # sin^2 + cos^2 = 1, so cancel() alone does not see it; proved in
+    # tests/symbolic/test_reduction.py by the substitution u = tan(phi/2)).  Any admissible
+    # value of m2 gives the same function; m2 = M/2 keeps every denominator non-zero.
+    return sp.cancel(sp.together(expr.subs(m2, M / 2)))
+
+
+def depends_on_mass_split(expr: sp.Expr) -> bool:
+    """True if ``expr`` (physical parameters) changes when m2 moves at fixed reduced parameters.
+
+    Exact: with u = tan(phi/2) every trigonometric function becomes rational in u, so
+    ``cancel`` decides whether the m2-derivative is identically zero.
+    """
+    u = sp.Symbol("u", real=True)
+    expr = expr.subs(I1, J1 - I2 - m1 * a1**2 - m2 * (a2**2 + c1**2 - c2**2))
+    expr = expr.subs(I2, J2 - m2 * (a2**2 - c2**2))
+    expr = expr.subs(a2, (delta + c2 * a1 * m1) / (c1 * m2))
+    expr = expr.subs(a1, (eps + c1 * m2) / m1)
+    expr = expr.subs(m1, M - m2)
+    rational = expr.subs(
+        {sp.sin(phi): 2 * u / (1 + u**2), sp.cos(phi): (1 - u**2) / (1 + u**2)}
+    )
+    return sp.cancel(sp.diff(rational, m2)) != 0
+
+
+def split(expr: sp.Expr) -> Structure:
+    """Split a rational expression into monomials in (v1, dphi, ddphi) with phi-coefficients."""
+    numerator, denominator = sp.fraction(sp.together(expr))
+    if denominator.has(v1, dphi, ddphi):
+        raise ValueError("denominator depends on the velocities; the structure (2.5) fails")
+    poly = sp.Poly(sp.expand(numerator), v1, dphi, ddphi)
+    return {
+        monomial: sp.factor(sp.trigsimp(sp.cancel(coefficient / denominator)))
+        for monomial, coefficient in poly.terms()
+    }
+
+
+@dataclass(frozen=True)
+class ReducedEquations:
+    """v1', lambda1, lambda2 in reduced parameters, each split by monomial (see :func:`split`)."""
+
+    dv1: Structure
+    lambda1: Structure
+    lambda2: Structure
+
+
+def reduce_derivation(derivation: Derivation) -> ReducedEquations:
+    """Reduce and split every quantity of a derivation."""
+    return ReducedEquations(
+        *(split(to_reduced(e)) for e in (derivation.dv1, derivation.lambda1, derivation.lambda2))
+    )
