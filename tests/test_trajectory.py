@@ -1,0 +1,109 @@
+"""Trajectory: immutability, columns, CSV and NetCDF round trips, file-type errors."""
+
+from __future__ import annotations
+
+import os
+
+import numpy as np
+import pytest
+
+from rollerracer import Fourier, Harmonic, InvalidParameterError, OutputError, ReducedParams
+from rollerracer.trajectory import REQUIRED_COLUMNS, WHEEL_COLUMNS, Trajectory, load_csv
+
+PARAMS = ReducedParams(J1=30, J2=3, M=3, c1=2, c2=1, delta=2, eps=1)
+
+
+def make(n=7, wheels=False, control=None, **changes):
+    rng = np.random.default_rng(1)
+    columns = {name: rng.normal(size=n) * 10.0 ** rng.integers(-8, 8) for name in REQUIRED_COLUMNS}
+    columns["t"] = np.linspace(0.0, 3.0, n)
+    if wheels:
+        columns.update({name: rng.normal(size=n) for name in WHEEL_COLUMNS})
+    meta = dict(
+        params=PARAMS,
+        control=control or Harmonic(alpha=1 / 3, Omega=1.0),
+        engine="ode",
+        method="DOP853",
+        rtol=1e-10,
+        atol=1e-12,
+        nfev=123,
+    )
+    return Trajectory(**{**columns, **meta, **changes})
+
+
+def test_columns_are_read_only_copies():
+    source = np.linspace(0, 1, 7)
+    traj = make(v1=source)
+    source[0] = 99.0
+    assert traj.v1[0] == 0.0
+    with pytest.raises(ValueError):
+        traj.v1[0] = 1.0
+    assert traj.columns == REQUIRED_COLUMNS and len(traj) == 7
+    assert traj.phi11 is None
+
+
+def test_wheel_columns_present_when_given():
+    traj = make(wheels=True)
+    assert traj.columns == REQUIRED_COLUMNS + WHEEL_COLUMNS
+    with pytest.raises(InvalidParameterError, match="all or none, got only phi11"):
+        make(phi11=np.zeros(7))
+
+
+def test_lengths_and_shapes_are_checked():
+    with pytest.raises(InvalidParameterError, match="column x has 6 values, expected 7"):
+        make(x=np.zeros(6))
+    with pytest.raises(InvalidParameterError, match=r"column y must be 1-D.*\(7, 1\)"):
+        make(y=np.zeros((7, 1)))
+
+
+@pytest.mark.parametrize("wheels", [False, True])
+def test_csv_round_trip_is_exact(tmp_path, wheels):
+    traj = make(wheels=wheels)
+    path = traj.to_csv(tmp_path / "t.csv")
+    header = path.read_text().splitlines()[0]
+    assert header == ",".join(traj.columns)
+    data = load_csv(path)
+    assert tuple(data) == traj.columns
+    for name in traj.columns:
+        np.testing.assert_array_equal(data[name], getattr(traj, name))  # %.17g is lossless
+
+
+def test_to_xarray():
+    traj = make(control=Fourier(Omega=2.0, cos=(0.1,), sin=(0.2, 0.3)))
+    ds = traj.to_xarray()
+    assert list(ds.coords) == ["t"] and set(ds.data_vars) == set(traj.columns) - {"t"}
+    np.testing.assert_array_equal(ds["v1"].values, traj.v1)
+    assert ds.attrs["J1"] == 30.0 and ds.attrs["engine"] == "ode" and ds.attrs["nfev"] == 123
+    assert ds.attrs["control_kind"] == "fourier" and ds.attrs["control_sin"] == "[0.2, 0.3]"
+    assert "n1" in ds["lambda1"].attrs["long_name"]
+
+
+def test_netcdf_round_trip(tmp_path):
+    import xarray as xr
+
+    traj = make(wheels=True)
+    path = traj.save(tmp_path / "t.nc")
+    with xr.open_dataset(path, engine="scipy") as ds:
+        for name in traj.columns:
+            np.testing.assert_array_equal(ds[name].values, getattr(traj, name))
+        assert ds.attrs["control_alpha"] == 1 / 3 and ds.attrs["method"] == "DOP853"
+    assert os.listdir(tmp_path) == ["t.nc"]
+
+
+def test_save_rejects_unknown_suffix_quoting_it(tmp_path):
+    with pytest.raises(OutputError, match=r"unknown file type '\.txt'"):
+        make().save(tmp_path / "t.txt")
+    assert os.listdir(tmp_path) == []
+
+
+def test_save_into_missing_folder(tmp_path):
+    with pytest.raises(OutputError, match="does not exist"):
+        make().save(tmp_path / "no" / "t.csv")
+    assert os.listdir(tmp_path) == []
+
+
+def test_points_uses_the_run_geometry():
+    traj = make()
+    pts = traj.points()
+    np.testing.assert_allclose(np.linalg.norm(pts.C1 - pts.P, axis=1), PARAMS.c1)
+    np.testing.assert_allclose(np.linalg.norm(pts.C2 - pts.P, axis=1), PARAMS.c2)
