@@ -53,3 +53,16 @@ def test_version_and_entry_point_match_pyproject():
 )  # fmt: skip
 def test_public_names(name):
     assert hasattr(rollerracer, name) and name in rollerracer.__all__
+
+
+def test_readme_python_example_runs(tmp_path, monkeypatch, capsys):
+    text = (ROOT / "README.md").read_text(encoding="utf-8")
+    example = re.search(r"```python\n(.*?)```", text, re.S)
+    assert example is not None and "rr.simulate(p.params, p.control, p.t_end, **p.initial)" in (
+        example.group(1)
+    )
+    monkeypatch.chdir(tmp_path)
+    exec(compile(example.group(1), "README.md", "exec"), {})
+    t_end, x_end = capsys.readouterr().out.splitlines()[-1].split()
+    assert float(t_end) == rollerracer.preset("fig5").t_end and float(x_end) != 0.0
+    assert (tmp_path / "fig5.csv").is_file()
