@@ -10,7 +10,6 @@ monomials v1**i * dphi**j * ddphi**k listed in the matching ``*_TERMS`` tuple.
 
 import numpy
 
-
 DV1_TERMS = ((1, 1, 0), (1, 0, 0), (0, 2, 0), (0, 1, 0), (0, 0, 1))
 
 

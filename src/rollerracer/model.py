@@ -36,7 +36,7 @@ PARAMETER_ORDER = ("J1", "J2", "M", "c1", "c2", "delta", "eps", "k1", "k2", "b1"
 
 
 class PhiCoefficients(NamedTuple):
-    """The phi-only factors of A, B, C, D: A = phi' Abar, B = phi'' Bdd + phi'^2 Bd2, D = phi' Dbar."""
+    """The phi-only factors: A = phi' Abar, B = phi'' Bdd + phi'^2 Bd2, C, D = phi' Dbar."""
 
     Abar: np.ndarray
     Bdd: np.ndarray
@@ -91,8 +91,9 @@ class Model:
     # --- the reduced equation -------------------------------------------------------------
     def phi_coefficients(self, phi: ArrayLike) -> PhiCoefficients:
         """Abar, Bdd, Bd2, C, Dbar as functions of phi alone."""
-        terms = dict(zip(_generated.DV1_TERMS, _generated.dv1_coefficients(phi, *self._args),
-                         strict=True))
+        terms = dict(
+            zip(_generated.DV1_TERMS, _generated.dv1_coefficients(phi, *self._args), strict=True)
+        )
         return PhiCoefficients(
             Abar=terms[(1, 1, 0)],
             Bdd=-terms[(0, 0, 1)],
@@ -120,10 +121,20 @@ class Model:
         """(lambda1, lambda2): see the module docstring for their meaning and sign."""
         args = self._args
         return (
-            _combine(_generated.LAMBDA1_TERMS, _generated.lambda1_coefficients(phi, *args),
-                     v1, dphi, ddphi),
-            _combine(_generated.LAMBDA2_TERMS, _generated.lambda2_coefficients(phi, *args),
-                     v1, dphi, ddphi),
+            _combine(
+                _generated.LAMBDA1_TERMS,
+                _generated.lambda1_coefficients(phi, *args),
+                v1,
+                dphi,
+                ddphi,
+            ),
+            _combine(
+                _generated.LAMBDA2_TERMS,
+                _generated.lambda2_coefficients(phi, *args),
+                v1,
+                dphi,
+                ddphi,
+            ),
         )
 
     # --- admissibility of a control ----------------------------------------------------------

@@ -120,11 +120,15 @@ def simulate(
     t_end = _finite("t_end", t_end)
     if t_end <= 0:
         raise InvalidParameterError(f"t_end must be > 0, got {t_end!r}")
-    initial = {name: _finite(name, value) for name, value in
-               (("v1_0", v1_0), ("psi_0", psi_0), ("x_0", x_0), ("y_0", y_0))}
+    initial = {
+        name: _finite(name, value)
+        for name, value in (("v1_0", v1_0), ("psi_0", psi_0), ("x_0", x_0), ("y_0", y_0))
+    }
     rtol, atol = _finite("rtol", rtol), _finite("atol", atol)
     if not 0 < rtol < 1 or atol <= 0:
-        raise InvalidParameterError(f"need 0 < rtol < 1 and atol > 0, got rtol={rtol!r}, atol={atol!r}")
+        raise InvalidParameterError(
+            f"need 0 < rtol < 1 and atol > 0, got rtol={rtol!r}, atol={atol!r}"
+        )
     if engine not in ENGINES:
         raise InvalidParameterError(f"engine must be one of {', '.join(ENGINES)}, got {engine!r}")
     times = sample_times(t_end, samples, t_eval)
@@ -135,8 +139,9 @@ def simulate(
     if engine == "periodic":
         from .periodic_engine import simulate_periodic
 
-        return simulate_periodic(model, control, times, physical=physical, rtol=rtol,
-                                 atol=atol, **initial)
+        return simulate_periodic(
+            model, control, times, physical=physical, rtol=rtol, atol=atol, **initial
+        )
     return _simulate_ode(model, control, times, physical, rtol, atol, method, **initial)
 
 
@@ -162,28 +167,53 @@ def _simulate_ode(model, control, times, physical, rtol, atol, method, *, v1_0, 
         if wheels:
             u2 = v1 * cphi + v2 * sphi
             h1, h2, b1, b2 = physical.h1, physical.h2, physical.b1, physical.b2
-            derivative += [(b1 * omega - v1) / h1, (-b1 * omega - v1) / h1,
-                           (b2 * (dphi + omega) - u2) / h2, (-b2 * (dphi + omega) - u2) / h2]
+            derivative += [
+                (b1 * omega - v1) / h1,
+                (-b1 * omega - v1) / h1,
+                (b2 * (dphi + omega) - u2) / h2,
+                (-b2 * (dphi + omega) - u2) / h2,
+            ]
         return derivative
 
     y0 = [v1_0, psi_0, x_0, y_0] + ([0.0] * 4 if wheels else [])
     t_end = float(times[-1])
     try:
-        solution = solve_ivp(rhs, (0.0, t_end), y0, method=method, t_eval=times,
-                             rtol=rtol, atol=atol)
+        solution = solve_ivp(
+            rhs, (0.0, t_end), y0, method=method, t_eval=times, rtol=rtol, atol=atol
+        )
     except ValueError as error:  # e.g. an unknown method name
-        raise InvalidParameterError(f"solve_ivp rejected the run: {error} (method={method!r})") from None
+        raise InvalidParameterError(
+            f"solve_ivp rejected the run: {error} (method={method!r})"
+        ) from None
     if not solution.success:
-        raise IntegrationError(f"integration failed at t = {solution.t[-1]:.6g}: {solution.message}")
+        raise IntegrationError(
+            f"integration failed at t = {solution.t[-1]:.6g}: {solution.message}"
+        )
     return trajectory_from_states(
-        model, control, solution.t, solution.y, engine="ode", method=method, rtol=rtol,
-        atol=atol, nfev=int(solution.nfev),
+        model,
+        control,
+        solution.t,
+        solution.y,
+        engine="ode",
+        method=method,
+        rtol=rtol,
+        atol=atol,
+        nfev=int(solution.nfev),
     )
 
 
-def trajectory_from_states(model: Model, control: Control, t: np.ndarray, states: np.ndarray,
-                           *, engine: str, method: str, rtol: float, atol: float,
-                           nfev: int) -> Trajectory:
+def trajectory_from_states(
+    model: Model,
+    control: Control,
+    t: np.ndarray,
+    states: np.ndarray,
+    *,
+    engine: str,
+    method: str,
+    rtol: float,
+    atol: float,
+    nfev: int,
+) -> Trajectory:
     """Build a :class:`Trajectory` from states (v1, psi, x, y[, four wheel angles]) at times t."""
     phi, dphi, ddphi = control.phi(t), control.dphi(t), control.ddphi(t)
     v1 = states[0]
@@ -192,8 +222,23 @@ def trajectory_from_states(model: Model, control: Control, t: np.ndarray, states
     if states.shape[0] == 8:
         wheels = dict(zip(("phi11", "phi12", "phi21", "phi22"), states[4:8], strict=True))
     return Trajectory(
-        t=t, phi=phi, dphi=dphi, v1=v1, v2=model.v2(phi, dphi, v1), omega=model.omega(phi, dphi, v1),
-        psi=states[1], x=states[2], y=states[3], lambda1=lambda1, lambda2=lambda2, **wheels,
-        params=model.params, control=control, engine=engine, method=method, rtol=rtol,
-        atol=atol, nfev=nfev,
+        t=t,
+        phi=phi,
+        dphi=dphi,
+        v1=v1,
+        v2=model.v2(phi, dphi, v1),
+        omega=model.omega(phi, dphi, v1),
+        psi=states[1],
+        x=states[2],
+        y=states[3],
+        lambda1=lambda1,
+        lambda2=lambda2,
+        **wheels,
+        params=model.params,
+        control=control,
+        engine=engine,
+        method=method,
+        rtol=rtol,
+        atol=atol,
+        nfev=nfev,
     )

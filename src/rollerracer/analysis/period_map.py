@@ -25,7 +25,8 @@ E(T) is the Floquet multiplier of (2.6); it is 1 without friction (A = phi' Abar
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+import math
+from dataclasses import dataclass, field
 
 import numpy as np
 from numpy.polynomial import Chebyshev
@@ -35,9 +36,26 @@ from ..control import Control
 from ..errors import RollerRacerError
 from ..model import Model
 
-__all__ = ["PeriodMap", "period_map"]
+__all__ = ["PeriodMap", "period_map", "PANEL_NODES", "panel_kappa"]
 
 _MAX_DEGREE = 4096
+
+#: Gauss-Legendre nodes per panel of the composite rule for the oscillatory integrals
+PANEL_NODES = 24
+_PANEL_RULE = leggauss(PANEL_NODES)
+#: fraction of the largest admissible panel phase actually used (margin for the non-linear phase)
+_PANEL_SAFETY = 0.75
+
+
+def panel_kappa(tol: float) -> float:
+    """Largest kappa with 24-point Gauss-Legendre exact to ``tol`` for exp(i kappa x) on [-1, 1].
+
+    Measured: kappa = 27.4 (tol 1e-8), 23.2 (1e-11), 20.8 (1e-13); interpolated linearly in
+    log10(tol) and clamped to [1e-14, 1e-6]. A panel of length h and phase rate Theta has
+    kappa = Theta h / 2.
+    """
+    digits = min(max(-math.log10(tol), 6.0), 14.0)
+    return 20.8 + 1.33 * (13.0 - digits)
 
 
 def _interpolate(func, period: float, tol: float = 2e-14) -> Chebyshev:
@@ -76,6 +94,7 @@ class PeriodMap:
     h: Chebyshev
     K1: Chebyshev
     K2: Chebyshev
+    _cache: dict = field(default_factory=dict, init=False, repr=False, compare=False)
 
     # --- one-period constants ---------------------------------------------------------------
     @property
@@ -142,23 +161,156 @@ class PeriodMap:
         _, s = self.split_time(t)
         return self.g(s) * self.v1(t, v1_0) + self.h(s)
 
+    # --- linear functionals of v1 over part of a period -----------------------------------------
+    def primitive(self, p, q=None) -> tuple[Chebyshev, Chebyshev]:
+        """(P, Q) with int_0^s (p v1 + q) = u P(s) + Q(s) for the solution with v1(0) = u.
+
+        ``p`` and ``q`` are vectorised functions of t on [0, T] (``q`` may be None). Used for
+        the heading (p = g, q = h gives K1, K2) and the wheel angles.
+        """
+        E = lambda t: np.exp(self.Ia(t))  # noqa: E731
+        P = _interpolate(lambda t: p(t) * E(t), self.period).integ(lbnd=0.0)
+        if q is None:
+            Q = _interpolate(lambda t: p(t) * E(t) * self.Ib(t), self.period).integ(lbnd=0.0)
+        else:
+            Q = _interpolate(lambda t: p(t) * E(t) * self.Ib(t) + q(t), self.period).integ(lbnd=0.0)
+        return P, Q
+
     # --- the planar motion over one period --------------------------------------------------
-    def displacement(self, u, nodes: int | None = None) -> np.ndarray:
+    #
+    # The wheel-pair centre C1 = P + c1 tau1 moves along tau1 only (its knife edge), so with
+    # w = z + c1 exp(i psi):  w' = exp(i psi) v1.  Over a period started with v1 = u, psi = 0,
+    #
+    #     W(u; a, b) = int_a^b exp(i (u K1 + K2)) E (u + Ib) ds,
+    #
+    # and the hinge moves by W(u; 0, s) - c1 (exp(i (u K1(s) + K2(s))) - 1). The integrand
+    # oscillates with the phase rate |u K1' + K2'| <= |u| r1 + r2: composite Gauss-Legendre
+    # with PANEL_NODES nodes on P equal panels, P chosen so that every panel sees at most a
+    # phase kappa that 24 nodes integrate to the tolerance (see panel_kappa), and at least the
+    # number of panels that resolves the non-oscillatory part (calibrated once at u = 0).
+    def phase_rates(self) -> tuple[float, float]:
+        """(r1, r2): bounds of |K1'| = |g E| and |K2'| = |g E Ib + h| over a period."""
+        if "rates" not in self._cache:
+            s = np.linspace(0.0, self.period, 4097)
+            E = np.exp(self.Ia(s))
+            k1 = np.abs(self.g(s) * E)
+            k2 = np.abs(self.g(s) * E * self.Ib(s) + self.h(s))
+            self._cache["rates"] = (1.02 * float(k1.max()), 1.02 * float(k2.max()))
+        return self._cache["rates"]
+
+    def panel_count(self, u, tol: float = 1e-13) -> np.ndarray:
+        """Number of panels of the composite rule for periods started with v1 = u."""
+        r1, r2 = self.phase_rates()
+        kappa = _PANEL_SAFETY * panel_kappa(tol)
+        need = np.ceil(self.period * (np.abs(np.asarray(u, dtype=float)) * r1 + r2) / (2 * kappa))
+        return np.maximum(need, self._min_panels(tol)).astype(np.int64)
+
+    def _min_panels(self, tol: float) -> int:
+        key = ("min_panels", float(tol))
+        if key not in self._cache:
+            scale = self._abs_integral()
+            reference = self.panel_integrals(np.zeros(1), 16).sum()
+            panels = 1
+            while panels < 16:
+                value = self.panel_integrals(np.zeros(1), panels).sum()
+                if abs(value - reference) <= tol * scale:
+                    break
+                panels += 1
+            self._cache[key] = panels
+        return self._cache[key]
+
+    def _abs_integral(self) -> float:
+        """int_0^T |E (u + Ib)| at u = 0 plus T (a scale for the absolute tolerance)."""
+        s, w, E, Ib, _, _ = self._panel_data(16)
+        return float(np.abs(E * Ib) @ w) + self.period
+
+    def _panel_data(self, panels: int):
+        """Nodes, weights and E, Ib, K1, K2 at the nodes of the composite rule (cached)."""
+        key = ("panels", int(panels))
+        if key not in self._cache:
+            x, w = _PANEL_RULE
+            h = self.period / panels
+            left = h * np.arange(panels)
+            s = (left[:, None] + 0.5 * h * (x[None, :] + 1.0)).ravel()
+            weights = np.tile(0.5 * h * w, panels)
+            data = (s, weights, np.exp(self.Ia(s)), self.Ib(s), self.K1(s), self.K2(s))
+            if len(self._cache) > 256:  # bound the cache (many distinct panel counts)
+                for k in [k for k in self._cache if k[0] == "panels"][:128]:
+                    del self._cache[k]
+            self._cache[key] = data
+        return self._cache[key]
+
+    def panel_integrals(self, u, panels: int) -> np.ndarray:
+        """W(u; panel) for each of ``panels`` equal panels of [0, T]: shape (len(u), panels)."""
+        u = np.atleast_1d(np.asarray(u, dtype=float))
+        _, w, E, Ib, K1, K2 = self._panel_data(panels)
+        phase = u[:, None] * K1[None, :] + K2[None, :]
+        f = np.exp(1j * phase) * (E[None, :] * (u[:, None] + Ib[None, :]) * w[None, :])
+        return f.reshape(u.size, panels, PANEL_NODES).sum(axis=2)
+
+    def segment_integrals(self, u, a, b) -> np.ndarray:
+        """W(u; a, b) with one 24-point Gauss-Legendre rule per element (short segments only)."""
+        u, a, b = (np.atleast_1d(np.asarray(v, dtype=float)) for v in (u, a, b))
+        x, w = _PANEL_RULE
+        half = 0.5 * (b - a)
+        s = a[:, None] + half[:, None] * (x[None, :] + 1.0)
+        E, Ib, K1, K2 = np.exp(self.Ia(s)), self.Ib(s), self.K1(s), self.K2(s)
+        f = np.exp(1j * (u[:, None] * K1 + K2)) * E * (u[:, None] + Ib)
+        return (f @ w) * half
+
+    def c1_displacement(self, u, s=None, tol: float = 1e-13) -> np.ndarray:
+        """W(u; 0, s): displacement of C1 over [0, s] of a period started with v1 = u, psi = 0.
+
+        ``s`` defaults to T (the whole period); u and s broadcast. Composite Gauss-Legendre
+        with the panel count of :meth:`panel_count`; the last, partial panel gets its own rule.
+        """
+        u = np.asarray(u, dtype=float)
+        s = np.asarray(self.period if s is None else s, dtype=float)
+        u, s = np.broadcast_arrays(u, s)
+        shape = u.shape
+        u, s = u.ravel(), np.clip(s.ravel(), 0.0, self.period)
+        out = np.zeros(u.size, dtype=complex)
+        counts = self.panel_count(u, tol)
+        for panels in np.unique(counts):
+            idx = np.flatnonzero(counts == panels)
+            h = self.period / panels
+            full = np.minimum(np.floor(s[idx] / h), panels).astype(np.int64)
+            cum = np.concatenate(
+                [np.zeros((idx.size, 1), complex),
+                 np.cumsum(self.panel_integrals(u[idx], int(panels)), axis=1)], axis=1)
+            out[idx] = cum[np.arange(idx.size), full]
+            part = full < panels
+            if part.any():
+                j = idx[part]
+                out[j] += self.segment_integrals(u[j], full[part] * h, s[j])
+        return out.reshape(shape)
+
+    def displacement(
+        self, u, nodes: int | None = None, *, s=None, tol: float = 1e-13
+    ) -> np.ndarray:
         """F(u): complex displacement of P over one period started with v1 = u, psi = 0.
 
-        Gauss-Legendre quadrature whose node count grows with the phase range |u| (max K1 -
-        min K1) so the oscillatory integrand stays resolved; vectorised over u.
+        Vectorised over u. By default the composite rule of :meth:`c1_displacement` with the
+        tolerance ``tol`` (relative to the integral of the modulus of the integrand); ``s``
+        (broadcast with u) gives the displacement over [0, s] instead of [0, T]. With
+        ``nodes``, one Gauss-Legendre rule with that many nodes on [0, T] (the original rule;
+        ``s`` is then not allowed).
         """
-        u = np.atleast_1d(np.asarray(u, dtype=float))
+        c1 = self.model.params.c1
         if nodes is None:
-            spread = self._k1_spread()
-            nodes = int(64 + 2.0 * np.max(np.abs(u)) * spread)
+            u = np.asarray(u, dtype=float)
+            s_arr = np.asarray(self.period if s is None else s, dtype=float)
+            u, s_arr = np.broadcast_arrays(np.atleast_1d(u), s_arr)
+            turn = np.exp(1j * (u * self.K1(s_arr) + self.K2(s_arr)))
+            return self.c1_displacement(u, s_arr, tol) - c1 * (turn - 1.0)
+        if s is not None:
+            raise RollerRacerError("give nodes or s to displacement, not both")
+        u = np.atleast_1d(np.asarray(u, dtype=float))
         x, w = leggauss(nodes)
         s = 0.5 * self.period * (x + 1.0)
         w = 0.5 * self.period * w
         E, Ib, K1, K2 = np.exp(self.Ia(s)), self.Ib(s), self.K1(s), self.K2(s)
         g, h = self.g(s), self.h(s)
-        c1 = self.model.params.c1
         v1 = E[None, :] * (u[:, None] + Ib[None, :])
         omega = g[None, :] * v1 + h[None, :]
         phase = u[:, None] * K1[None, :] + K2[None, :]

@@ -67,10 +67,11 @@ def _function_source(name: str, structure: Structure) -> str:
 def generate_source(equations: ReducedEquations | None = None) -> str:
     """The full text of ``_generated.py`` (runs the derivation unless given one)."""
     equations = equations or reduce_derivation(derive())
-    parts = [HEADER.rstrip()]
-    for name in ("dv1", "lambda1", "lambda2"):
-        parts.append(_function_source(name, getattr(equations, name)))
-    return "\n\n\n".join(parts) + "\n"
+    functions = [
+        _function_source(name, getattr(equations, name)) for name in ("dv1", "lambda1", "lambda2")
+    ]
+    # one blank line after the import (isort's rule before a constant), two between functions
+    return HEADER.rstrip() + "\n\n" + "\n\n\n".join(functions) + "\n"
 
 
 def generated_path() -> Path:

@@ -81,9 +81,7 @@ def rayleigh_function() -> sp.Expr:
     """R = k1 (b1^2 omega^2 + v1^2) + k2 (b2^2 omega2^2 + (v . tau2)^2), from (2.2)."""
     cphi, sphi = sp.cos(phi), sp.sin(phi)
     omega2 = dphi + omega
-    return k1 * (b1**2 * omega**2 + v1**2) + k2 * (
-        b2**2 * omega2**2 + (v1 * cphi + v2 * sphi) ** 2
-    )
+    return k1 * (b1**2 * omega**2 + v1**2) + k2 * (b2**2 * omega2**2 + (v1 * cphi + v2 * sphi) ** 2)
 
 
 def constraints() -> tuple[sp.Expr, sp.Expr]:

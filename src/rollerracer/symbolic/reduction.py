@@ -67,9 +67,7 @@ def depends_on_mass_split(expr: sp.Expr) -> bool:
     expr = expr.subs(a2, (delta + c2 * a1 * m1) / (c1 * m2))
     expr = expr.subs(a1, (eps + c1 * m2) / m1)
     expr = expr.subs(m1, M - m2)
-    rational = expr.subs(
-        {sp.sin(phi): 2 * u / (1 + u**2), sp.cos(phi): (1 - u**2) / (1 + u**2)}
-    )
+    rational = expr.subs({sp.sin(phi): 2 * u / (1 + u**2), sp.cos(phi): (1 - u**2) / (1 + u**2)})
     return sp.cancel(sp.diff(rational, m2)) != 0
 
 
