@@ -27,6 +27,7 @@ __all__ = ["main", "build_parser", "COMMANDS", "UsageError"]
 COMMANDS: tuple[str, ...] = (
     "presets",
     "simulate",
+    "analyze",
 )
 
 PROG = "rollerracer"

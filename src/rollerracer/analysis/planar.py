@@ -1,0 +1,336 @@
+"""The motion of the hinge P on the plane, period by period (the paper's open problem).
+
+Everything over one period depends only on the speed u_n = v1(nT) at its start: in the frame
+turned by the heading psi_n = psi(nT), z = x + i y moves by F(u_n) (``PeriodMap.displacement``)
+and the heading advances by u_n K1(T) + K2(T).  So, exactly,
+
+    z_{n+1} = z_n + exp(i psi_n) F(u_n),      psi_{n+1} = psi_n + u_n K1(T) + K2(T).
+
+Viscous friction: the periodic regime.  On the attractor u_n = Q0 for all n, so each period is
+the same rigid motion, a rotation by dpsi = Q0 K1(T) + K2(T) composed with the translation
+d = F(Q0) (in the body frame at phase 0).  Then z_n = d (1 - e^{i n dpsi}) / (1 - e^{i dpsi}):
+the period-start points lie on the circle of centre c = d / (1 - e^{i dpsi}) (for a start at
+the origin with psi = 0) and radius |c| = |d| / (2 |sin(dpsi/2)|), or on a straight line with
+drift d per period when dpsi = 0 (mod 2 pi).
+
+No friction: turning.  u_n = v1_0 + n gamma grows linearly (gamma = Ib(T), Proposition 1) and
+psi_n = Theta(u_n) with Theta quadratic in u (linear when K1(T) = 0, i.e. <G1> = 0).  So the
+displacement of period n in the fixed frame is H(u_n) = exp(i Theta(u_n)) F(u_n): a function
+of the speed alone.  A *turn* is a sign change of the per-period displacement projected on
+the mean direction of motion (the principal axis of the displacements), timed by linear
+interpolation between the period midpoints (n + 1/2) T.  Hence the turning law:
+
+    turn speeds u*_j:  the zeros of p(u) = Re(H(u) e^{-i theta}),
+    turn times:        t_j = T (1/2 + (u*_j - v1_0) / gamma).
+
+Asymptotically (stationary phase; large u), F(u) is dominated by the instants where the
+heading is stationary within the period, g = -sin(phi)/S1 = 0, i.e. where the platforms are
+aligned (sin phi = 0).  For a control with two such instants s_a, s_b per period (phi(t) =
+alpha sin(Omega t) with 0 < |alpha| < pi) the two contributions have equal size and the
+projection is proportional to sqrt(u) cos(Delta(u)/2) with
+
+    Delta(u) = u (K1(s_b) - K1(s_a)) + (K2(s_b) - K2(s_a)) + (sigma_b - sigma_a) pi/4,
+
+(sigma = sign of K1'' there; a stationary point at s = 0 counts with K2 = K2(T)/2, as it is
+shared by the two ends of the period), so the turns happen when Delta(u) = pi mod 2 pi: the
+turn speeds are asymptotically equally spaced by 2 pi / |K1(s_b) - K1(s_a)| -- the speed at
+which the heading swing between the two aligned instants grows by 2 pi -- and the turn times
+by T * 2 pi / (gamma |K1(s_b) - K1(s_a)|).  The turn speeds do not depend on v1_0 or psi_0.
+"""
+
+from __future__ import annotations
+
+import cmath
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.optimize import brentq
+
+from ..errors import InvalidParameterError
+from .period_map import PeriodMap
+from .viscous import ViscousAnalysis
+
+__all__ = [
+    "PeriodicMotion",
+    "periodic_motion",
+    "asymptotic_circle_centre",
+    "heading_at_speed",
+    "period_displacements",
+    "motion_axis",
+    "turn_times_from_positions",
+    "turn_times",
+    "predict_turn_times",
+    "TurningLaw",
+    "turning_law",
+    "STRAIGHT_TOL",
+]
+
+#: |dpsi mod 2 pi| below which the periodic regime counts as straight drift
+STRAIGHT_TOL = 1e-9
+
+
+def _wrap(angle: float) -> float:
+    """angle mod 2 pi in (-pi, pi]."""
+    return -((-angle + math.pi) % (2.0 * math.pi) - math.pi)
+
+
+# --------------------------------------------------------------------------------------------
+# Viscous friction: the rigid motion of one period on the attractor
+# --------------------------------------------------------------------------------------------
+@dataclass(frozen=True)
+class PeriodicMotion:
+    """The rigid motion of one period on the attractor, started at phase 0, psi = x = y = 0.
+
+    Attributes:
+        rotation: dpsi = Q0 K1(T) + K2(T), the heading change over a period (not wrapped).
+        translation: (dx, dy) = F(Q0), the displacement of P over the period.
+        straight: True when dpsi = 0 mod 2 pi within the tolerance (straight drift).
+        centre: centre (cx, cy) of the circle carrying the period-start points, or None.
+        radius: its radius, or None for straight drift.
+    """
+
+    rotation: float
+    translation: tuple[float, float]
+    straight: bool
+    centre: tuple[float, float] | None
+    radius: float | None
+
+    @property
+    def drift_per_period(self) -> float:
+        """|d|: the distance covered between period starts on a straight drift."""
+        return math.hypot(*self.translation)
+
+
+def periodic_motion(analysis: ViscousAnalysis, tol: float = STRAIGHT_TOL) -> PeriodicMotion:
+    """The rigid displacement of one period on the attractor (see the module docstring)."""
+    pm = analysis.period_map
+    T = pm.period
+    q0 = analysis.v1_periodic_at_phase0
+    rotation = float(q0 * pm.K1(T) + pm.K2(T))
+    d = complex(pm.displacement(q0)[0])
+    if abs(_wrap(rotation)) <= tol:
+        return PeriodicMotion(rotation, (d.real, d.imag), True, None, None)
+    c = d / (1.0 - cmath.exp(1j * rotation))
+    return PeriodicMotion(rotation, (d.real, d.imag), False, (c.real, c.imag), abs(c))
+
+
+def asymptotic_circle_centre(analysis: ViscousAnalysis, v1_0: float = 0.0, psi_0: float = 0.0,
+                             x_0: float = 0.0, y_0: float = 0.0,
+                             tol: float = STRAIGHT_TOL) -> tuple[float, float] | None:
+    """Centre of the circle that the period-start points of a run approach (None if straight).
+
+    The run is followed period by period with the exact map until u_n is on the attractor to
+    round-off; from then on z_n + e^{i psi_n} c is constant.
+    """
+    motion = periodic_motion(analysis, tol)
+    if motion.straight:
+        return None
+    pm = analysis.period_map
+    T = pm.period
+    q0 = analysis.v1_periodic_at_phase0
+    mu = analysis.floquet_multiplier
+    gap = abs(v1_0 - q0)
+    scale = max(abs(q0), 1.0)
+    n = 0 if gap == 0 else max(0, math.ceil(math.log(1e-17 * scale / gap) / math.log(mu)))
+    u = pm.v1_at_period_starts(v1_0, np.arange(n))
+    D = pm.displacement(u) if n else np.zeros(0, complex)
+    steps = u * pm.K1(T) + pm.K2(T)
+    psi = psi_0 + np.concatenate([[0.0], np.cumsum(steps)])
+    z = complex(x_0, y_0) + np.sum(np.exp(1j * psi[:-1]) * D)
+    c = complex(*motion.centre)
+    centre = z + cmath.exp(1j * psi[-1]) * c
+    return (centre.real, centre.imag)
+
+
+# --------------------------------------------------------------------------------------------
+# No friction: per-period displacements and turning
+# --------------------------------------------------------------------------------------------
+def heading_at_speed(pm: PeriodMap, u, v1_0: float = 0.0, psi_0: float = 0.0) -> np.ndarray:
+    """Theta(u): psi at the start of the period whose start speed is u (frictionless).
+
+    psi_n = psi_0 + n (v1_0 K1(T) + K2(T)) + K1(T) gamma n (n - 1)/2 with n = (u - v1_0)/gamma,
+    continued to real n.
+    """
+    T = pm.period
+    gamma = pm.forcing_gain
+    n = (np.asarray(u, dtype=float) - v1_0) / gamma
+    kappa, k2 = float(pm.K1(T)), float(pm.K2(T))
+    return psi_0 + n * (v1_0 * kappa + k2) + kappa * gamma * n * (n - 1.0) / 2.0
+
+
+def _check_frictionless(pm: PeriodMap) -> None:
+    if pm.model.params.has_friction:
+        raise InvalidParameterError("turning is defined for the frictionless regime "
+                                    "(k1 = k2 = 0); with friction see periodic_motion")
+    if pm.forcing_gain == 0.0:
+        raise InvalidParameterError("the speed does not grow (Ib(T) = 0): no turning law")
+
+
+def period_displacements(pm: PeriodMap, n_periods: int, v1_0: float = 0.0,
+                         psi_0: float = 0.0) -> np.ndarray:
+    """exp(i psi_n) F(u_n), n = 0..n_periods-1: displacement of P over each period (complex)."""
+    n = np.arange(int(n_periods))
+    if n.size == 0:
+        return np.zeros(0, complex)
+    u = pm.v1_at_period_starts(v1_0, n)
+    psi = pm.psi_at_period_starts(v1_0, psi_0, int(n_periods))[:-1]
+    return np.exp(1j * psi) * pm.displacement(u)
+
+
+def motion_axis(displacements: np.ndarray) -> float:
+    """Angle of the principal axis of the displacements: arg(sum D^2)/2 (sign-free)."""
+    D = np.asarray(displacements, dtype=complex)
+    return 0.5 * float(np.angle(np.sum(D * D)))
+
+
+def turn_times_from_positions(z: np.ndarray, period: float, axis: float | None = None,
+                              t_start: float = 0.0) -> np.ndarray:
+    """Turn times from the positions z_n = x + i y of P at the period starts t_start + nT.
+
+    The displacement of period n is attributed to its midpoint; a turn is a sign change of
+    its projection on the axis (default: the principal axis), timed by linear interpolation.
+    """
+    D = np.diff(np.asarray(z, dtype=complex))
+    return _turns_of_displacements(D, period, axis, t_start)
+
+
+def _turns_of_displacements(D, period, axis, t_start=0.0):
+    if D.size < 2:
+        return np.zeros(0)
+    theta = motion_axis(D) if axis is None else axis
+    p = (D * np.exp(-1j * theta)).real
+    i = np.flatnonzero(np.signbit(p[:-1]) != np.signbit(p[1:]))
+    f = p[i] / (p[i] - p[i + 1])
+    return t_start + (i + 0.5 + f) * period
+
+
+def turn_times(pm: PeriodMap, t_end: float, v1_0: float = 0.0, psi_0: float = 0.0,
+               axis: float | None = None) -> np.ndarray:
+    """Turn times up to t_end by the definition, from the exact per-period displacements.
+
+    Uses the complete periods in [0, t_end]; costs one quadrature per period, no integration.
+    """
+    _check_frictionless(pm)
+    n_periods = int(math.floor(t_end / pm.period + 1e-12))
+    D = period_displacements(pm, n_periods, v1_0, psi_0)
+    return _turns_of_displacements(D, pm.period, axis)
+
+
+def predict_turn_times(pm: PeriodMap, t_end: float, v1_0: float = 0.0, psi_0: float = 0.0,
+                       axis: float | None = None) -> np.ndarray:
+    """Turn times from the turning law: t_j = T (1/2 + (u*_j - v1_0)/gamma).
+
+    u*_j are the zeros of p(u) = Re(exp(i Theta(u)) F(u) e^{-i axis}), a function of the
+    speed alone, located by Brent's method between the period-start speeds; no integration
+    of the motion over [0, t_end].
+    """
+    _check_frictionless(pm)
+    T = pm.period
+    gamma = pm.forcing_gain
+    n_periods = int(math.floor(t_end / T + 1e-12))
+    if n_periods < 2:
+        return np.zeros(0)
+    u_grid = pm.v1_at_period_starts(v1_0, np.arange(n_periods))
+    H = np.exp(1j * heading_at_speed(pm, u_grid, v1_0, psi_0)) * pm.displacement(u_grid)
+    theta = motion_axis(H) if axis is None else axis
+    rot = cmath.exp(-1j * theta)
+
+    def p(u: float) -> float:
+        h = cmath.exp(1j * float(heading_at_speed(pm, u, v1_0, psi_0))) * complex(
+            pm.displacement(u)[0])
+        return (h * rot).real
+
+    values = (H * rot).real
+    i = np.flatnonzero(np.signbit(values[:-1]) != np.signbit(values[1:]))
+    speeds = [brentq(p, u_grid[j], u_grid[j + 1], xtol=1e-13, rtol=1e-14) for j in i]
+    return T * (0.5 + (np.asarray(speeds) - v1_0) / gamma)
+
+
+# --------------------------------------------------------------------------------------------
+# The asymptotic law (stationary phase)
+# --------------------------------------------------------------------------------------------
+@dataclass(frozen=True)
+class TurningLaw:
+    """Large-speed asymptotics of the turns for a control with two aligned instants a period.
+
+    Attributes:
+        aligned_times: (s_a, s_b), the instants in [0, T) where sin(phi) = 0.
+        swing: K1(s_b) - K1(s_a): the heading swing per unit speed between them.
+        phase: the constant part of Delta(u) (see the module docstring).
+        speed_spacing: 2 pi / |swing|, the asymptotic spacing of the turn speeds.
+        time_spacing: T speed_spacing / gamma, the asymptotic spacing of the turn times.
+    """
+
+    period: float
+    gain: float
+    aligned_times: tuple[float, float]
+    swing: float
+    phase: float
+
+    @property
+    def speed_spacing(self) -> float:
+        return 2.0 * math.pi / abs(self.swing)
+
+    @property
+    def time_spacing(self) -> float:
+        return self.period * self.speed_spacing / abs(self.gain)
+
+    def turn_speeds(self, u_max: float, u_min: float = 0.0) -> np.ndarray:
+        """Asymptotic turn speeds in (u_min, u_max]: the u with Delta(u) = pi mod 2 pi."""
+        lo, hi = sorted((self.swing * u_min + self.phase, self.swing * u_max + self.phase))
+        m = np.arange(math.ceil((lo - math.pi) / (2 * math.pi)),
+                      math.floor((hi - math.pi) / (2 * math.pi)) + 1)
+        u = ((2 * m + 1) * math.pi - self.phase) / self.swing
+        return np.sort(u[(u > u_min) & (u <= u_max)])
+
+    def turn_times(self, t_end: float, v1_0: float = 0.0) -> np.ndarray:
+        """Asymptotic turn times up to t_end for a run started with v1 = v1_0."""
+        T = self.period
+        u_max = v1_0 + self.gain * (t_end / T - 0.5)
+        u = self.turn_speeds(u_max, v1_0)
+        return T * (0.5 + (u - v1_0) / self.gain)
+
+
+def turning_law(pm: PeriodMap) -> TurningLaw:
+    """The stationary-phase turning law of a frictionless run with <G1> = 0.
+
+    Raises:
+        InvalidParameterError: friction, K1(T) != 0 (<G1> != 0), or not exactly two instants
+            of sin(phi) = 0 per period (the heading then has no two stationary instants).
+    """
+    _check_frictionless(pm)
+    T = pm.period
+    scale = float(np.max(np.abs(pm.K1(np.linspace(0.0, T, 257)))))
+    if abs(float(pm.K1(T))) > 1e-9 * max(scale, 1e-300):
+        raise InvalidParameterError("the asymptotic turning law needs <G1> = 0 (K1(T) = 0)")
+    control = pm.control
+    s = np.linspace(0.0, T, 4097)
+    f = np.sin(control.phi(s))
+    zeros = []
+    if f[0] == 0.0:
+        zeros.append(0.0)
+    for i in np.flatnonzero(np.signbit(f[:-1]) != np.signbit(f[1:])):
+        if f[i] == 0.0 or f[i + 1] == 0.0:
+            continue
+        zeros.append(brentq(lambda x: float(np.sin(control.phi(x))), s[i], s[i + 1],
+                            xtol=1e-14))
+    zeros = sorted({round(z, 12) % T for z in zeros})
+    if len(zeros) != 2:
+        raise InvalidParameterError(
+            f"the asymptotic turning law needs two instants with sin(phi) = 0 per period, "
+            f"found {len(zeros)}"
+        )
+    K2T = float(pm.K2(T))
+
+    def k2_at(z: float) -> float:
+        return 0.5 * K2T if z == 0.0 else float(pm.K2(z))
+
+    def sigma(z: float) -> float:
+        k1pp = float(pm.g.deriv()(z)) * math.exp(float(pm.Ia(z)))  # K1'' = g' E at g = 0
+        return math.copysign(1.0, k1pp)
+
+    sa, sb = zeros
+    swing = float(pm.K1(sb) - pm.K1(sa))
+    phase = k2_at(sb) - k2_at(sa) + (sigma(sb) - sigma(sa)) * math.pi / 4.0
+    return TurningLaw(T, pm.forcing_gain, (sa, sb), swing, phase)

@@ -1,0 +1,66 @@
+"""``rollerracer analyze``: the asymptotic theory of one problem, as a table or JSON."""
+
+from __future__ import annotations
+
+import argparse
+import json
+
+from .common import add_problem_options, format_number, resolve_problem
+
+HELP = "asymptotic theory of one problem: speed-up, periodic attractor, planar motion, turns"
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:
+    """Add the ``analyze`` command."""
+    parser = subparsers.add_parser(
+        "analyze",
+        help=HELP,
+        description="Compute, from one period of the control (no long integration), the "
+        "asymptotic quantities of the problem. Without friction: the speed gain per period "
+        "(Proposition 1), the mean acceleration, <G1> and the class of omega, and the turn "
+        "times up to t_end. With viscous friction: the Floquet multiplier, the periodic "
+        "solution Q (Proposition 2) and its mean, min and max, the rigid motion of one "
+        "period on the attractor and the radius of its circle. See docs/analysis.md.",
+        epilog="Example: rollerracer analyze --preset fig6 --json",
+    )
+    add_problem_options(parser)
+    parser.add_argument(
+        "--json", action="store_true",
+        help="print one JSON object (keys of the other regime are null) instead of a table",
+    )  # fmt: skip
+    parser.set_defaults(func=run)
+
+
+def _format(value) -> str:
+    if value is None:
+        return "-"
+    if isinstance(value, str):
+        return value
+    if isinstance(value, (list, tuple)):
+        if not value:
+            return "(none)"
+        return ", ".join(format_number(v) for v in value)
+    return format_number(value)
+
+
+def run(args: argparse.Namespace) -> int:
+    """Resolve the problem, analyse it, print JSON or a table."""
+    problem = resolve_problem(args)
+    from ..analysis.summary import analyze
+
+    result = analyze(problem.params, problem.control, problem.t_end, **problem.initial)
+    data = result.to_dict()
+    if args.json:
+        print(json.dumps({"preset": problem.name, **data}, allow_nan=False))
+        return 0
+    print(f"preset: {problem.name} ({problem.figure})")
+    width = max(len(k) for k in data)
+    for key, value in data.items():
+        if key == "initial":
+            value = " ".join(f"{k}={format_number(v)}" for k, v in value.items())
+            print(f"{key:<{width}}  {value}")
+        elif value is not None:
+            print(f"{key:<{width}}  {_format(value)}")
+        elif key in ("circle_radius", "circle_centre") and data["regime"] == "viscous":
+            print(f"{key:<{width}}  none (straight drift)")
+    return 0
