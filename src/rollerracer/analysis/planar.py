@@ -167,6 +167,16 @@ def _check_frictionless(pm: PeriodMap) -> None:
         raise InvalidParameterError("the speed does not grow (Ib(T) = 0): no turning law")
 
 
+def _check_oscillating(pm: PeriodMap) -> None:
+    T = pm.period
+    scale = float(np.max(np.abs(pm.K1(np.linspace(0.0, T, 257)))))
+    if abs(float(pm.K1(T))) > 1e-9 * max(scale, 1e-300):
+        raise InvalidParameterError(
+            f"the turning law needs <G1> = 0 (K1(T) = 0), got K1(T) = {float(pm.K1(T)):.6g}; "
+            "use turn_times for the turns by the definition"
+        )
+
+
 def period_displacements(pm: PeriodMap, n_periods: int, v1_0: float = 0.0,
                          psi_0: float = 0.0) -> np.ndarray:
     """exp(i psi_n) F(u_n), n = 0..n_periods-1: displacement of P over each period (complex)."""
@@ -224,8 +234,16 @@ def predict_turn_times(pm: PeriodMap, t_end: float, v1_0: float = 0.0, psi_0: fl
     u*_j are the zeros of p(u) = Re(exp(i Theta(u)) F(u) e^{-i axis}), a function of the
     speed alone, located by Brent's method between the period-start speeds; no integration
     of the motion over [0, t_end].
+
+    Raises:
+        InvalidParameterError: friction, or <G1> != 0.  Then the heading advances by
+            u K1(T) + K2(T) per period, a growing angle: the projections of consecutive
+            periods are no samples of a slowly varying function, the turns of the definition
+            (:func:`turn_times`, one every few periods) are set by that aliasing, and the law
+            does not apply.
     """
     _check_frictionless(pm)
+    _check_oscillating(pm)
     T = pm.period
     gamma = pm.forcing_gain
     n_periods = int(math.floor(t_end / T + 1e-12))
@@ -300,10 +318,8 @@ def turning_law(pm: PeriodMap) -> TurningLaw:
             of sin(phi) = 0 per period (the heading then has no two stationary instants).
     """
     _check_frictionless(pm)
+    _check_oscillating(pm)
     T = pm.period
-    scale = float(np.max(np.abs(pm.K1(np.linspace(0.0, T, 257)))))
-    if abs(float(pm.K1(T))) > 1e-9 * max(scale, 1e-300):
-        raise InvalidParameterError("the asymptotic turning law needs <G1> = 0 (K1(T) = 0)")
     control = pm.control
     s = np.linspace(0.0, T, 4097)
     f = np.sin(control.phi(s))
