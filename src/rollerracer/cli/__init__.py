@@ -28,6 +28,7 @@ COMMANDS: tuple[str, ...] = (
     "presets",
     "simulate",
     "analyze",
+    "slip",
 )
 
 PROG = "rollerracer"

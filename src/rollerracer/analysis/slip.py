@@ -1,0 +1,284 @@
+"""Where rolling without slipping fails: the first time a wheel pair needs more than mu N.
+
+The paper's remark (section 1): as the racer speeds up, the constraint reactions grow without
+bound, so from some instant on the wheels cannot roll without slipping.  With a Coulomb
+coefficient mu and normal loads N1, N2 on the two wheel pairs, pair i keeps rolling while the
+horizontal force the ground must supply stays within mu N_i.  This module finds the first time
+that fails.
+
+What is compared with mu N_i.  By default only the lateral reaction |lambda_i| (the multiplier
+of (2.3) with the constraints normalised as in (2.4): lambda1 n1 on pair 1, -lambda2 n2 on
+pair 2) -- this is the paper's remark, which speaks of the reactions of the constraints.  With
+viscous friction the ground also pushes each pair along its wheels: the two contacts of pair i
+carry -k_i (u_i -+ b_i omega_i) tau_i, together -2 k_i u_i tau_i, with u1 = v1 and
+u2 = v1 cos phi + v2 sin phi the velocities of C1, C2 along the wheels.  With
+``include_rolling_friction=True`` the check uses the magnitude of the total horizontal force
+on the pair, sqrt(lambda_i^2 + (2 k_i u_i)^2).  The check is per pair (the load and the force
+of a pair, not of each wheel).
+
+How the time is found.  The force is evaluated at the samples of the run; in the first
+interval (t_{j-1}, t_j] where it exceeds mu N_i, the reduced equation (2.6) is integrated again
+from the sample t_{j-1} with dense output and the crossing is located by Brent's method.  An
+excursion above mu N_i that starts and ends between two samples is not seen: sample densely
+(:func:`slip_onset` uses at least 256 samples per period of the control).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import asdict, dataclass
+from typing import Any
+
+import numpy as np
+from scipy.integrate import solve_ivp
+from scipy.optimize import brentq
+
+from ..control import Control
+from ..errors import InvalidParameterError
+from ..model import Model
+from ..params import PhysicalParams, ReducedParams
+from ..trajectory import Trajectory
+
+__all__ = ["SlipOnset", "slip_onset", "slip_onset_in_trajectory", "contact_forces"]
+
+#: samples per period of the control used by :func:`slip_onset` (at least)
+SAMPLES_PER_PERIOD = 256
+
+
+@dataclass(frozen=True)
+class SlipOnset:
+    """The first instant a wheel pair would need more than mu N to keep rolling.
+
+    Attributes:
+        t: the onset time (where the force first reaches mu N_i).
+        pair: 1 or 2, the pair that slips first (1 when both start at the same instant).
+        force: the force compared with mu N_i there (|lambda_i|, or the total horizontal force
+            with ``include_rolling_friction``), equal to ``limit`` up to the root tolerance
+            (larger when the run starts beyond the limit, t = 0).
+        limit: mu N_i.
+        lambda1, lambda2, v1: the multipliers and the velocity at ``t``.
+        mu, normal_loads, include_rolling_friction: the inputs of the check.
+    """
+
+    t: float
+    pair: int
+    force: float
+    limit: float
+    lambda1: float
+    lambda2: float
+    v1: float
+    mu: float
+    normal_loads: tuple[float, float]
+    include_rolling_friction: bool
+
+    def as_dict(self) -> dict[str, Any]:
+        """The fields as a JSON-ready dict."""
+        data = asdict(self)
+        data["normal_loads"] = list(self.normal_loads)
+        return data
+
+
+def _check_inputs(mu: Any, normal_loads: Any) -> tuple[float, tuple[float, float]]:
+    try:
+        mu_value = float(mu)
+    except (TypeError, ValueError):
+        raise InvalidParameterError(f"mu must be a number, got {mu!r}") from None
+    if not math.isfinite(mu_value) or not mu_value > 0:
+        raise InvalidParameterError(f"mu must be a finite number > 0, got {mu!r}")
+    if isinstance(normal_loads, str | bytes) or not hasattr(normal_loads, "__len__"):
+        raise InvalidParameterError(
+            f"normal_loads must be two numbers (N1, N2), got {normal_loads!r}"
+        )
+    if len(normal_loads) != 2:
+        raise InvalidParameterError(
+            f"normal_loads must be two numbers (N1, N2), got {len(normal_loads)}: "
+            f"{list(normal_loads)!r}"
+        )
+    loads = []
+    for i, value in enumerate(normal_loads, start=1):
+        try:
+            load = float(value)
+        except (TypeError, ValueError):
+            raise InvalidParameterError(f"N{i} must be a number, got {value!r}") from None
+        if not math.isfinite(load) or load < 0:
+            raise InvalidParameterError(f"N{i} must be a finite number >= 0, got {value!r}")
+        loads.append(load)
+    return mu_value, (loads[0], loads[1])
+
+
+def contact_forces(
+    model: Model,
+    phi: np.ndarray,
+    dphi: np.ndarray,
+    ddphi: np.ndarray,
+    v1: np.ndarray,
+    *,
+    include_rolling_friction: bool = False,
+) -> tuple[np.ndarray, np.ndarray]:
+    """The horizontal force on each wheel pair that the check compares with mu N_i.
+
+    |lambda_i| by default; sqrt(lambda_i^2 + (2 k_i u_i)^2) with ``include_rolling_friction``
+    (see the module docstring).
+    """
+    lambda1, lambda2 = model.multipliers(phi, dphi, ddphi, v1)
+    force1, force2 = np.abs(lambda1), np.abs(lambda2)
+    if include_rolling_friction:
+        p = model.params
+        v2 = model.v2(phi, dphi, v1)
+        u1 = np.asarray(v1, dtype=float)
+        u2 = v1 * np.cos(phi) + v2 * np.sin(phi)
+        force1 = np.hypot(lambda1, 2.0 * p.k1 * u1)
+        force2 = np.hypot(lambda2, 2.0 * p.k2 * u2)
+    return force1, force2
+
+
+def _first_crossing(model, control, t, v1, excess, j, rtol, atol, rolling, limit, pair):
+    """The time in (t[j-1], t[j]] where the excess of ``pair`` first becomes positive."""
+    t0, t1 = float(t[j - 1]), float(t[j])
+    solution = solve_ivp(
+        lambda s, y: [float(model.dv1(control.phi(s), control.dphi(s), control.ddphi(s), y[0]))],
+        (t0, t1),
+        [float(v1[j - 1])],
+        method="DOP853",
+        rtol=rtol,
+        atol=atol,
+        dense_output=True,
+    )
+
+    def g(s: float) -> float:
+        v = solution.sol(s)[0]
+        forces = contact_forces(
+            model, control.phi(s), control.dphi(s), control.ddphi(s), v,
+            include_rolling_friction=rolling,
+        )  # fmt: skip
+        return float(forces[pair - 1]) - limit
+
+    g0, g1 = g(t0), g(t1)
+    if solution.success and g0 <= 0 < g1:
+        return brentq(g, t0, t1, xtol=1e-14 * max(1.0, abs(t1)), rtol=4 * np.finfo(float).eps)
+    # the re-integration disagrees with the samples in the last digits: interpolate linearly
+    e0, e1 = excess[j - 1], excess[j]
+    return t0 + (t1 - t0) * (-e0) / (e1 - e0) if e1 != e0 else t1
+
+
+def slip_onset_in_trajectory(
+    traj: Trajectory,
+    mu: float,
+    normal_loads: Sequence[float],
+    *,
+    include_rolling_friction: bool = False,
+    refine: bool = True,
+) -> SlipOnset | None:
+    """The first time in ``traj`` a wheel pair needs more than mu N_i, or None.
+
+    ``refine=False`` interpolates linearly between the samples instead of integrating again.
+
+    Raises:
+        InvalidParameterError: mu <= 0, a negative load, a non-finite value or not two loads.
+    """
+    mu, loads = _check_inputs(mu, normal_loads)
+    model = Model(traj.params)
+    control = traj.control
+    t, phi, dphi, v1 = traj.t, traj.phi, traj.dphi, traj.v1
+    ddphi = np.asarray(control.ddphi(t), dtype=float)
+    forces = contact_forces(
+        model, phi, dphi, ddphi, v1, include_rolling_friction=include_rolling_friction
+    )
+    candidates = []
+    for pair, (force, load) in enumerate(zip(forces, loads, strict=True), start=1):
+        limit = mu * load
+        excess = force - limit
+        above = np.flatnonzero(excess > 0)
+        if above.size == 0:
+            continue
+        j = int(above[0])
+        if j == 0:
+            onset = float(t[0])
+        elif refine:
+            onset = _first_crossing(
+                model, control, t, v1, excess, j, traj.rtol, traj.atol,
+                include_rolling_friction, limit, pair,
+            )  # fmt: skip
+        else:
+            e0, e1 = excess[j - 1], excess[j]
+            onset = float(t[j - 1] + (t[j] - t[j - 1]) * (-e0) / (e1 - e0))
+        candidates.append((onset, pair, j, limit))
+    if not candidates:
+        return None
+    onset, pair, j, limit = min(candidates)
+    # state at the onset: v1 by re-integration from the sample before (exact at a sample)
+    if onset == t[j]:
+        v = float(v1[j])
+    elif j == 0:
+        v = float(v1[0])
+    else:
+        solution = solve_ivp(
+            lambda s, y: [
+                float(model.dv1(control.phi(s), control.dphi(s), control.ddphi(s), y[0]))
+            ],
+            (float(t[j - 1]), onset),
+            [float(v1[j - 1])],
+            method="DOP853",
+            rtol=traj.rtol,
+            atol=traj.atol,
+        )
+        v = float(solution.y[0, -1])
+    at = (control.phi(onset), control.dphi(onset), control.ddphi(onset), v)
+    lambda1, lambda2 = model.multipliers(*at)
+    force = contact_forces(model, *at, include_rolling_friction=include_rolling_friction)
+    return SlipOnset(
+        t=float(onset),
+        pair=pair,
+        force=float(force[pair - 1]),
+        limit=limit,
+        lambda1=float(lambda1),
+        lambda2=float(lambda2),
+        v1=v,
+        mu=mu,
+        normal_loads=loads,
+        include_rolling_friction=include_rolling_friction,
+    )
+
+
+def slip_onset(
+    params: ReducedParams | PhysicalParams,
+    control: Control,
+    t_end: float,
+    mu: float,
+    normal_loads: Sequence[float],
+    *,
+    include_rolling_friction: bool = False,
+    v1_0: float = 0.0,
+    psi_0: float = 0.0,
+    x_0: float = 0.0,
+    y_0: float = 0.0,
+    samples: int | None = None,
+    rtol: float = 1e-10,
+    atol: float = 1e-12,
+) -> SlipOnset | None:
+    """Simulate from t = 0 to ``t_end`` and return the first slip, or None if none before.
+
+    ``samples`` defaults to max(2001, 256 per period of the control); see
+    :func:`slip_onset_in_trajectory` for the rest.
+
+    Raises:
+        InvalidParameterError: bad mu or loads (checked before simulating), or a bad run.
+    """
+    from ..simulate import simulate
+
+    _check_inputs(mu, normal_loads)
+    if samples is None:
+        try:
+            periods = float(t_end) / control.period
+        except (TypeError, ValueError):
+            periods = 0.0
+        periods = periods if math.isfinite(periods) else 0.0
+        samples = max(2001, int(math.ceil(SAMPLES_PER_PERIOD * max(periods, 0.0))) + 1)
+    traj = simulate(
+        params, control, t_end, v1_0=v1_0, psi_0=psi_0, x_0=x_0, y_0=y_0,
+        rtol=rtol, atol=atol, samples=samples,
+    )  # fmt: skip
+    return slip_onset_in_trajectory(
+        traj, mu, normal_loads, include_rolling_friction=include_rolling_friction
+    )

@@ -1,0 +1,94 @@
+"""``rollerracer slip``: the first time a wheel pair cannot keep rolling without slipping."""
+
+from __future__ import annotations
+
+import argparse
+import json
+
+from .common import add_problem_options, format_number, positive_int, resolve_problem
+
+HELP = "find the first time a wheel pair would need more than mu N to roll without slipping"
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:
+    """Add the ``slip`` command."""
+    parser = subparsers.add_parser(
+        "slip",
+        help=HELP,
+        description="Simulate the problem and report the first time |lambda_i| > mu N_i for a "
+        "wheel pair i (lambda1, lambda2: the lateral reactions of the knife-edge constraints), "
+        "which pair slips first, and the force and the limit there; or 'no slip before "
+        "t_end'. With --rolling-friction the total horizontal force on each pair (lateral "
+        "reaction and the viscous force along the wheels) is compared instead.",
+        epilog="Example: rollerracer slip --preset fig3 --mu 0.5 --normal-loads 15 15 --t-end 200",
+    )
+    add_problem_options(parser)
+    group = parser.add_argument_group("slip condition and output")
+    group.add_argument(
+        "--mu", metavar="MU", type=float, required=True,
+        help="Coulomb friction coefficient (> 0)",
+    )  # fmt: skip
+    group.add_argument(
+        "--normal-loads", metavar="N", type=float, nargs="+", required=True,
+        help="the two normal loads N1 N2 on wheel pairs 1 and 2 (>= 0)",
+    )  # fmt: skip
+    group.add_argument(
+        "--rolling-friction", action="store_true",
+        help="compare the total horizontal contact force of each pair (lateral reaction and "
+        "viscous force along the wheels) with mu N, not the lateral reaction alone",
+    )  # fmt: skip
+    group.add_argument(
+        "--samples", metavar="N", type=positive_int(2), default=None,
+        help="samples of the run scanned for the first crossing, which is then located by "
+        "root finding (default: max(2001, 256 per period))",
+    )  # fmt: skip
+    group.add_argument("--json", action="store_true", help="print the result as JSON")
+    parser.set_defaults(func=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    """Resolve the problem, find the onset, print it."""
+    from ..analysis.slip import slip_onset
+
+    problem = resolve_problem(args)
+    onset = slip_onset(
+        problem.params,
+        problem.control,
+        problem.t_end,
+        args.mu,
+        args.normal_loads,
+        include_rolling_friction=args.rolling_friction,
+        samples=args.samples,
+        **problem.initial,
+    )
+    if args.json:
+        print(
+            json.dumps(
+                {
+                    "preset": problem.name,
+                    "t_end": problem.t_end,
+                    "mu": args.mu,
+                    "normal_loads": args.normal_loads,
+                    "include_rolling_friction": args.rolling_friction,
+                    "slip": None if onset is None else onset.as_dict(),
+                },
+                indent=2,
+            )
+        )
+        return 0
+    fmt = format_number
+    if onset is None:
+        print(f"no slip before t_end = {fmt(problem.t_end)}")
+        return 0
+    i = onset.pair
+    what = f"|F{i}|" if args.rolling_friction else f"|lambda{i}|"
+    print(f"slip onset: t = {fmt(onset.t)} on wheel pair {i}")
+    print(
+        f"  {what} = {fmt(onset.force)}, mu N{i} = {fmt(onset.limit)} "
+        f"(mu = {fmt(onset.mu)}, N{i} = {fmt(onset.normal_loads[i - 1])})"
+    )
+    print(
+        f"  there: lambda1 = {fmt(onset.lambda1)}, lambda2 = {fmt(onset.lambda2)}, "
+        f"v1 = {fmt(onset.v1)}"
+    )
+    return 0
