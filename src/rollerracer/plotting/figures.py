@@ -168,27 +168,24 @@ def find_turns(traj: Trajectory, period: float | None = None) -> np.ndarray:
     displacement over period n. The mean direction of motion is the principal axis of the d_n
     (the unit vector e maximising sum (d_n . e)^2: the line along which the racer travels; its
     sign does not matter). The racer turns where d_n . e changes sign; the turning time is
-    where the line through (t_n + T/2, d_n . e) and the next point crosses zero.
+    where the line through (t_n + T/2, d_n . e) and the next point crosses zero. This is the
+    definition of :func:`rollerracer.analysis.turn_times_from_positions`, which is used.
 
     Returns:
         The turning times, increasing (empty when it never turns, or when the run is shorter
         than three periods).
     """
+    from ..analysis import turn_times_from_positions
+
     T = float(traj.control.period if period is None else period)
     n = int(math.floor(traj.t[-1] / T + 1e-9))
     if n < 3:
         return np.empty(0)
     starts = np.arange(n + 1) * T
-    P = np.column_stack([np.interp(starts, traj.t, traj.x), np.interp(starts, traj.t, traj.y)])
-    d = np.diff(P, axis=0)
-    if not np.any(d):
+    z = np.interp(starts, traj.t, traj.x) + 1j * np.interp(starts, traj.t, traj.y)
+    if not np.any(np.diff(z)):
         return np.empty(0)
-    _, _, vt = np.linalg.svd(d, full_matrices=False)
-    along = d @ vt[0]
-    mid = starts[:-1] + T / 2
-    idx = np.nonzero(np.signbit(along[1:]) != np.signbit(along[:-1]))[0]
-    a0, a1 = along[idx], along[idx + 1]
-    return mid[idx] + T * a0 / (a0 - a1)
+    return np.asarray(turn_times_from_positions(z, T), dtype=float)
 
 
 def trajectory_segments(
