@@ -186,8 +186,8 @@ class PeriodMap:
     # and the hinge moves by W(u; 0, s) - c1 (exp(i (u K1(s) + K2(s))) - 1). The integrand
     # oscillates with the phase rate |u K1' + K2'| <= |u| r1 + r2: composite Gauss-Legendre
     # with PANEL_NODES nodes on P equal panels, P chosen so that every panel sees at most a
-    # phase kappa that 24 nodes integrate to the tolerance (see panel_kappa), and at least the
-    # number of panels that resolves the non-oscillatory part (calibrated once at u = 0).
+    # phase kappa that 24 nodes integrate to the tolerance (see panel_kappa), plus the number
+    # of panels that resolves the non-oscillatory part alone (calibrated once at u = 0).
     def phase_rates(self) -> tuple[float, float]:
         """(r1, r2): bounds of |K1'| = |g E| and |K2'| = |g E Ib + h| over a period."""
         if "rates" not in self._cache:
@@ -203,7 +203,8 @@ class PeriodMap:
         r1, r2 = self.phase_rates()
         kappa = _PANEL_SAFETY * panel_kappa(tol)
         need = np.ceil(self.period * (np.abs(np.asarray(u, dtype=float)) * r1 + r2) / (2 * kappa))
-        return np.maximum(need, self._min_panels(tol)).astype(np.int64)
+        # additive: with only a few panels the smooth factor and the phase share the nodes
+        return (need + self._min_panels(tol)).astype(np.int64)
 
     def _min_panels(self, tol: float) -> int:
         key = ("min_panels", float(tol))

@@ -1,0 +1,216 @@
+"""The ``"periodic"`` engine: the whole motion from one period's spectral solution.
+
+The reduced equation (2.6) is linear with T-periodic coefficients, so
+:func:`rollerracer.analysis.period_map` gives v1, psi and omega at any time in closed form
+(Chebyshev interpolants over one period and the geometric sum of the one-period map). What is
+left is the planar motion. The wheel-pair centre C1 = P + c1 tau1 moves along its knife edge,
+
+    w = z + c1 exp(i psi),   w' = exp(i psi) v1,   z = x + i y,
+
+so over period n (started with v1 = u_n, psi = psi_n)
+
+    w_{n+1} = w_n + exp(i psi_n) W(u_n),   W(u) = int_0^T exp(i (u K1 + K2)) E (u + Ib) ds,
+
+and inside a period w(nT + s) = w_n + exp(i psi_n) W(u_n; 0, s). The integrals are computed
+by the composite Gauss-Legendre rule of :meth:`PeriodMap.c1_displacement`, whose panel count
+grows with the phase rate |u| max|K1'| + max|K2'| and with the requested accuracy.
+
+The periods are processed in batches (all periods of a batch at once in numpy), carrying the
+running sums of psi, w and sum(u_m) from batch to batch with compensated summation, so the
+memory is bounded by the output size plus a fixed work budget, not by the number of periods.
+
+The wheel angles of (2.2) are integrals of functions linear in v1 (and of omega = psi' and
+phi'): each is u P(s) + Q(s) over a period with Chebyshev antiderivatives P, Q
+(:meth:`PeriodMap.primitive`), summed over the periods in closed form through sum(u_m).
+
+Cost: without friction u_n grows linearly with n, so the nodes per period grow linearly with
+the period index (the integrand oscillates faster); with friction u_n tends to the periodic
+attractor and the cost per period is bounded.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .analysis.period_map import PANEL_NODES, PeriodMap, period_map
+from .control import Control
+from .model import Model
+from .params import PhysicalParams
+from .trajectory import Trajectory
+
+__all__ = ["simulate_periodic", "quadrature_tolerance", "METHOD"]
+
+METHOD = "spectral-period-map"
+#: complex integrand values per batch (bounds the work memory: 16 bytes each, a few copies)
+_BATCH_BUDGET = 1 << 19
+
+
+def quadrature_tolerance(rtol: float) -> float:
+    """Per-period quadrature tolerance for a requested ``rtol``: rtol / 1000 in [1e-14, 1e-8]."""
+    return float(np.clip(rtol * 1e-3, 1e-14, 1e-8))
+
+
+class _Compensated:
+    """Running sum with Neumaier compensation (real or complex)."""
+
+    def __init__(self, start=0.0):
+        self.total = start
+        self.error = 0.0 * start
+
+    def add(self, value) -> None:
+        total = self.total + value
+        if abs(self.total) >= abs(value):
+            self.error += (self.total - total) + value
+        else:
+            self.error += (value - total) + self.total
+        self.total = total
+
+    @property
+    def value(self):
+        return self.total + self.error
+
+
+def _exclusive_cumsum(values: np.ndarray, start) -> np.ndarray:
+    """start + cumulative sums before each element (the running sum entering each period)."""
+    out = np.empty_like(values)
+    out[0] = 0.0
+    np.cumsum(values[:-1], out=out[1:])
+    return out + start
+
+
+def simulate_periodic(
+    model: Model,
+    control: Control,
+    times: np.ndarray,
+    *,
+    physical: PhysicalParams | None = None,
+    rtol: float = 1e-10,
+    atol: float = 1e-12,
+    v1_0: float = 0.0,
+    psi_0: float = 0.0,
+    x_0: float = 0.0,
+    y_0: float = 0.0,
+    pmap: PeriodMap | None = None,
+) -> Trajectory:
+    """The trajectory at ``times`` (increasing, >= 0) by the period map; see the module doc.
+
+    ``pmap`` may pass a period map already built for ``model`` and ``control``. The returned
+    :class:`Trajectory` has ``engine="periodic"``, ``method="spectral-period-map"`` and
+    ``nfev`` = the number of integrand evaluations of the planar quadratures.
+    """
+    from .simulate import trajectory_from_states
+
+    times = np.asarray(times, dtype=float)
+    pm = period_map(model, control) if pmap is None else pmap
+    states, nfev = _states(pm, times, physical, quadrature_tolerance(rtol),
+                           v1_0=v1_0, psi_0=psi_0, x_0=x_0, y_0=y_0)
+    return trajectory_from_states(model, control, times, states, engine="periodic",
+                                  method=METHOD, rtol=rtol, atol=atol, nfev=nfev)
+
+
+def _states(pm: PeriodMap, times, physical, tol, *, v1_0, psi_0, x_0, y_0):
+    """States (v1, psi, x, y[, wheel angles]) at ``times`` and the integrand evaluations."""
+    T = pm.period
+    c1 = pm.model.params.c1
+    n_of, s_of = pm.split_time(times)
+    u_of = pm.v1_at_period_starts(v1_0, n_of)
+    v1 = np.exp(pm.Ia(s_of)) * (u_of + pm.Ib(s_of))
+    K1T, K2T = float(pm.K1(T)), float(pm.K2(T))
+
+    n_samples = times.size
+    psi_start = np.empty(n_samples)  # psi(n_k T)
+    u_sum = np.empty(n_samples)  # sum_{m < n_k} u_m
+    w_in = np.empty(n_samples, dtype=complex)  # w(t_k) - w(n_k T), before the turn exp(i psi)
+    w_start = np.empty(n_samples, dtype=complex)  # w(n_k T)
+
+    psi_sum = _Compensated(float(psi_0))
+    w_sum = _Compensated(complex(x_0, y_0) + c1 * np.exp(1j * psi_0))
+    u_total = _Compensated(0.0)
+    nfev = 0
+    n_last = int(n_of[-1])
+    n0 = 0
+    k0 = 0  # first sample not yet assigned
+    while n0 <= n_last:
+        # batch of periods [n0, n1): size from the panel count at its far end
+        size = max(1, _BATCH_BUDGET // (PANEL_NODES * int(pm.panel_count(pm.v1_at_period_starts(
+            v1_0, n0), tol))))
+        n1 = min(n_last + 1, n0 + size)
+        n = np.arange(n0, n1)
+        u = pm.v1_at_period_starts(v1_0, n)
+        panels = int(pm.panel_count(np.max(np.abs(u)), tol))
+        if panels * PANEL_NODES * n.size > 2 * _BATCH_BUDGET and n.size > 1:
+            n1 = n0 + max(1, _BATCH_BUDGET // (PANEL_NODES * panels))
+            n, u = n[: n1 - n0], u[: n1 - n0]
+        per_panel = pm.panel_integrals(u, panels)  # (periods, panels)
+        nfev += per_panel.size * PANEL_NODES
+
+        psi_n = _exclusive_cumsum(u * K1T + K2T, psi_sum.value)
+        steps = np.exp(1j * psi_n) * per_panel.sum(axis=1)
+        w_n = _exclusive_cumsum(steps, w_sum.value)
+        usum_n = _exclusive_cumsum(u, u_total.value)
+
+        # samples inside this batch of periods
+        k1 = int(np.searchsorted(n_of, n1, side="left"))
+        if k1 > k0:
+            ks = np.arange(k0, k1)
+            local = n_of[ks] - n0
+            h = T / panels
+            full = np.minimum(np.floor(s_of[ks] / h), panels).astype(np.int64)
+            cum = np.concatenate([np.zeros((ks.size, 1), complex),
+                                  np.cumsum(per_panel[local], axis=1)], axis=1)
+            inside = cum[np.arange(ks.size), full]
+            part = full < panels
+            if part.any():
+                j = ks[part]
+                inside[part] += pm.segment_integrals(u_of[j], full[part] * h, s_of[j])
+                nfev += int(part.sum()) * PANEL_NODES
+            psi_start[ks] = psi_n[local]
+            u_sum[ks] = usum_n[local]
+            w_in[ks] = inside
+            w_start[ks] = w_n[local]
+            k0 = k1
+
+        psi_sum.add(float(np.sum(u * K1T + K2T)))
+        w_sum.add(complex(np.sum(steps)))
+        u_total.add(float(np.sum(u)))
+        n0 = int(n[-1]) + 1
+
+    psi = psi_start + u_of * pm.K1(s_of) + pm.K2(s_of)
+    w = w_start + np.exp(1j * psi_start) * w_in
+    z = w - c1 * np.exp(1j * psi)
+    rows = [v1, psi, z.real, z.imag]
+    if physical is not None and physical.h1 is not None and physical.h2 is not None:
+        rows += _wheel_angles(pm, physical, times, n_of, s_of, u_of, u_sum, psi - psi_0)
+    return np.vstack(rows), nfev
+
+
+def _wheel_angles(pm: PeriodMap, physical, times, n_of, s_of, u_of, u_sum, turned):
+    """phi11, phi12, phi21, phi22 of (2.2), from zero, in closed form over the periods."""
+    T = pm.period
+    control = pm.control
+    c1 = pm.model.params.c1
+
+    def integral(p, q=None):
+        """int_0^t (p v1 + q) at the sample times."""
+        P, Q = pm.primitive(p, q)
+        return P(T) * u_sum + n_of * Q(T) + u_of * P(s_of) + Q(s_of)
+
+    def one(t):
+        return np.ones_like(np.asarray(t, dtype=float))
+
+    def cos_phi(t):
+        return np.cos(control.phi(t))
+
+    def g_sin(t):
+        return pm.g(t) * np.sin(control.phi(t))
+
+    def h_sin(t):
+        return pm.h(t) * np.sin(control.phi(t))
+
+    int_v1 = integral(one)
+    # u2 = v1 cos(phi) + v2 sin(phi) with v2 = -c1 omega, omega = g v1 + h
+    int_u2 = integral(cos_phi) - c1 * integral(g_sin, h_sin)
+    turned2 = turned + (control.phi(times) - control.phi(0.0))
+    h1, h2, b1, b2 = physical.h1, physical.h2, physical.b1, physical.b2
+    return [(b1 * turned - int_v1) / h1, (-b1 * turned - int_v1) / h1,
+            (b2 * turned2 - int_u2) / h2, (-b2 * turned2 - int_u2) / h2]
