@@ -68,6 +68,9 @@ __all__ = [
 
 #: |dpsi mod 2 pi| below which the periodic regime counts as straight drift
 STRAIGHT_TOL = 1e-9
+#: longest transient (in periods) that asymptotic_circle_centre follows, and its chunk size
+_MAX_TRANSIENT_PERIODS = 1_000_000
+_CHUNK = 2048
 
 
 def _wrap(angle: float) -> float:
@@ -132,14 +135,25 @@ def asymptotic_circle_centre(analysis: ViscousAnalysis, v1_0: float = 0.0, psi_0
     mu = analysis.floquet_multiplier
     gap = abs(v1_0 - q0)
     scale = max(abs(q0), 1.0)
-    n = 0 if gap == 0 else max(0, math.ceil(math.log(1e-17 * scale / gap) / math.log(mu)))
-    u = pm.v1_at_period_starts(v1_0, np.arange(n))
-    D = pm.displacement(u) if n else np.zeros(0, complex)
-    steps = u * pm.K1(T) + pm.K2(T)
-    psi = psi_0 + np.concatenate([[0.0], np.cumsum(steps)])
-    z = complex(x_0, y_0) + np.sum(np.exp(1j * psi[:-1]) * D)
+    # periods until mu^n gap is below round-off of the speed (then the run is on the attractor)
+    n_total = 0 if gap <= 1e-16 * scale else \
+        max(0, math.ceil(math.log(1e-16 * scale / gap) / math.log(mu)))
+    if n_total > _MAX_TRANSIENT_PERIODS:
+        raise InvalidParameterError(
+            f"the transient lasts {n_total} periods (multiplier {mu:.6g}); "
+            f"more than {_MAX_TRANSIENT_PERIODS} are not followed"
+        )
+    z, psi = complex(x_0, y_0), float(psi_0)
+    K1T, K2T = float(pm.K1(T)), float(pm.K2(T))
+    for start in range(0, n_total, _CHUNK):
+        n = np.arange(start, min(start + _CHUNK, n_total))
+        u = pm.v1_at_period_starts(v1_0, n)
+        steps = u * K1T + K2T
+        heading = psi + np.concatenate([[0.0], np.cumsum(steps)])
+        z += complex(np.sum(np.exp(1j * heading[:-1]) * pm.displacement(u)))
+        psi = float(heading[-1])
     c = complex(*motion.centre)
-    centre = z + cmath.exp(1j * psi[-1]) * c
+    centre = z + cmath.exp(1j * psi) * c
     return (centre.real, centre.imag)
 
 
