@@ -29,6 +29,7 @@ COMMANDS: tuple[str, ...] = (
     "simulate",
     "analyze",
     "slip",
+    "equations",
 )
 
 PROG = "rollerracer"

@@ -3,6 +3,8 @@
 Run ``python -m rollerracer.symbolic.codegen`` after changing the derivation; the test
 ``tests/symbolic/test_codegen.py`` regenerates the source and checks that the committed
 module is identical, so the numbers the package computes always come from the derivation.
+The same run writes ``rollerracer/data/equations.json``, the printed forms shown by
+``rollerracer equations`` (:mod:`rollerracer.symbolic.printing`).
 
 Each generated function takes ``phi`` (any array shape) and the reduced parameters (scalars
 or arrays that broadcast with ``phi``) and returns the phi-dependent coefficients of one
@@ -80,19 +82,27 @@ def generated_path() -> Path:
 
 
 def main(argv: list[str] | None = None) -> None:
-    """Write (or with --check, compare) the generated module."""
+    """Write (or with --check, compare) the generated module and ``data/equations.json``."""
+    from .printing import data_path, equations_json
+
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--check", action="store_true", help="fail if the file differs")
+    parser.add_argument("--check", action="store_true", help="fail if a file differs")
     args = parser.parse_args(argv)
-    source = generate_source()
-    path = generated_path()
+    equations = reduce_derivation(derive())  # derived once, for both outputs
+    outputs = (
+        (generated_path(), generate_source(equations)),
+        (data_path(), equations_json(equations)),
+    )
     if args.check:
-        if path.read_text() != source:
-            raise SystemExit(f"{path.name} is out of date; run python -m {__spec__.name}")
+        stale = [p.name for p, text in outputs if not p.exists() or p.read_text() != text]
+        if stale:
+            raise SystemExit(f"{', '.join(stale)} out of date; run python -m {__spec__.name}")
         return
-    tmp = path.with_suffix(".tmp")
-    tmp.write_text(source)
-    tmp.replace(path)
+    for path, text in outputs:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        tmp = path.with_suffix(".tmp")
+        tmp.write_text(text)
+        tmp.replace(path)
 
 
 if __name__ == "__main__":

@@ -1,0 +1,358 @@
+"""Readable printed forms of the derived equations, stored as data for ``rollerracer equations``.
+
+The derivation takes minutes, so the CLI never runs it: ``python -m
+rollerracer.symbolic.codegen`` writes ``rollerracer/data/equations.json`` together with the
+numeric module, and :func:`load_forms` only reads that file (this module imports SymPy inside
+the functions that build the forms, not at import).  A slow test regenerates the file and
+checks it is unchanged; a fast one evaluates the ``python`` form and compares it with
+:class:`~rollerracer.model.Model`, so the printout is the package's equation.
+
+What is printed, in the paper's reduced parameters: the reduced equation (2.6)
+v1' = (A - C) v1 - B + D with A, B, C, D as functions of phi, phi', phi'', and the multipliers
+in the structure (2.5) lambda_i = Lambda_i2 v1^2 + Lambda_i1 v1 + Lambda_i0, where Lambda_i2
+depends on phi, Lambda_i1 on (phi, phi') and Lambda_i0 on (phi, phi', phi'').
+
+How the coefficients are made readable: sin(phi) = s and cos(phi) = c are treated as
+independent symbols and every numerator and denominator is reduced modulo s^2 + c^2 - 1
+(which removes identities such as sin^6 + cos^6 - 3 cos^4 + 3 cos^2 - 1 = 0 that trigsimp
+leaves), the result is factored, and each factor is recognised as one of the abbreviations
+
+    S1 = c1 cos(phi) + c2,   S2 = c1 + c2 cos(phi),   G = J1 sin(phi)^2 + M S1^2
+
+(S1, S2 are the paper's; G is the denominator J1 sin^2 + M S1^2 of (2.6)) or else written
+in whichever of cos(phi), S1 or S2 gives the shortest expression.  Every rewritten
+coefficient is checked numerically against the derived one before it is printed.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import random
+from importlib import resources
+from pathlib import Path
+from typing import TYPE_CHECKING, Any
+
+from ..errors import InvalidParameterError
+
+if TYPE_CHECKING:  # pragma: no cover
+    import sympy as sp
+
+    from .reduction import ReducedEquations
+
+__all__ = [
+    "FORMS",
+    "load_forms",
+    "printed_form",
+    "build_forms",
+    "equations_json",
+    "data_path",
+    "write_equations_data",
+]
+
+#: the printed forms, in the order ``--form`` lists them
+FORMS: tuple[str, ...] = ("latex", "python", "text")
+DATA_NAME = "equations.json"
+
+# --- reading the stored forms (no SymPy) ---------------------------------------------------
+
+
+def load_forms() -> dict[str, str]:
+    """The stored printed forms ``{form: text}`` from ``rollerracer/data/equations.json``."""
+    text = resources.files("rollerracer").joinpath("data", DATA_NAME).read_text(encoding="utf-8")
+    return dict(json.loads(text)["forms"])
+
+
+def printed_form(form: str) -> str:
+    """One stored printed form.
+
+    Raises:
+        InvalidParameterError: ``form`` is not one of :data:`FORMS` (the message lists them).
+    """
+    if form not in FORMS:
+        raise InvalidParameterError(f"unknown form {form!r}; known forms: {', '.join(FORMS)}")
+    return load_forms()[form]
+
+
+def data_path() -> Path:
+    """Where the committed data file lives in the source tree."""
+    return Path(__file__).resolve().parent.parent / "data" / DATA_NAME
+
+
+# --- building the forms (SymPy) --------------------------------------------------------------
+
+
+def _abbreviations():
+    import sympy as sp
+
+    from .symbols import J1, M, c1, c2, phi
+
+    S1, S2, G = sp.symbols("S1 S2 G", real=True)
+    s, c = sp.symbols("s_ c_", real=True)  # sin(phi), cos(phi) as independent symbols
+    definitions = {
+        S1: c1 * sp.cos(phi) + c2,
+        S2: c1 + c2 * sp.cos(phi),
+    }
+    definitions[G] = J1 * sp.sin(phi) ** 2 + M * S1**2
+    in_sc = {
+        S1: c1 * c + c2,
+        S2: c1 + c2 * c,
+        G: J1 * (1 - c**2) + M * (c1 * c + c2) ** 2,
+    }
+    return (S1, S2, G), (s, c), definitions, in_sc
+
+
+def _readable_factor(f: sp.Expr, s, c, names, in_sc) -> sp.Expr:
+    """One polynomial factor in (s, c): an abbreviation, or its shortest rewriting."""
+    import sympy as sp
+
+    from .symbols import c1, c2, phi
+
+    S1, S2, G = names
+    if f == s:
+        return sp.sin(phi)
+    for name in (S1, S2, G):
+        ratio = sp.cancel(f / in_sc[name])
+        if not ratio.has(s, c):
+            return ratio * name
+    trig = {s: sp.sin(phi), c: sp.cos(phi)}
+    if f.has(s):
+        return sp.expand(f).subs(trig)
+
+    def by_powers(g: sp.Expr, variable: sp.Symbol) -> sp.Expr:
+        poly = sp.Poly(sp.expand(g), variable)
+        return sp.Add(*(sp.factor(coef) * variable**k for (k,), coef in poly.terms()))
+
+    candidates = [by_powers(f, c).subs(trig)]
+    for name, cos_in_name in ((S1, (S1 - c2) / c1), (S2, (S2 - c1) / c2)):
+        rewritten = by_powers(f.subs(c, cos_in_name), name)
+        # only if it stays a polynomial with polynomial coefficients (no 1/c1 or 1/c2)
+        if not rewritten.has(c) and sp.fraction(sp.together(rewritten))[1] == 1:
+            candidates.append(rewritten)
+    return min(candidates, key=sp.count_ops)
+
+
+def _readable_polynomial(p: sp.Expr, s, c, names, in_sc) -> sp.Expr:
+    import sympy as sp
+
+    constant, factors = sp.factor_list(p, s, c)
+    result = sp.nsimplify(constant)
+    for f, multiplicity in factors:
+        result = result * _readable_factor(f, s, c, names, in_sc) ** multiplicity
+    return result
+
+
+def readable(expr: sp.Expr) -> sp.Expr:
+    """``expr`` (in phi and the reduced parameters) in terms of sin, cos, S1, S2 and G."""
+    import sympy as sp
+
+    from .symbols import phi
+
+    names, (s, c), _, in_sc = _abbreviations()
+    relation = s**2 + c**2 - 1
+    in_trig = sp.together(expr.subs({sp.sin(phi): s, sp.cos(phi): c}))
+    if in_trig.has(phi):
+        raise ValueError(f"unexpected function of phi in {expr}")
+    numerator, denominator = sp.fraction(in_trig)
+    numerator = sp.rem(sp.expand(numerator), relation, s)
+    denominator = sp.rem(sp.expand(denominator), relation, s)
+    if numerator == 0:
+        return sp.Integer(0)
+    quotient = sp.cancel(numerator / denominator)
+    numerator, denominator = sp.fraction(quotient)
+    numerator = sp.rem(sp.expand(numerator), relation, s)
+    denominator = sp.rem(sp.expand(denominator), relation, s)
+    return _readable_polynomial(numerator, s, c, names, in_sc) / _readable_polynomial(
+        denominator, s, c, names, in_sc
+    )
+
+
+def _check_same(original: sp.Expr, rewritten: sp.Expr, definitions, trials: int = 5) -> None:
+    """Numerical check that the rewriting did not change the function."""
+    import sympy as sp
+
+    from .symbols import REDUCED, phi
+
+    S1, S2, G = definitions
+    expanded = rewritten.subs(G, definitions[G]).subs({S1: definitions[S1], S2: definitions[S2]})
+    rng = random.Random(20180983)
+    for _ in range(trials):
+        values = {symbol: rng.uniform(0.5, 2.0) for symbol in REDUCED}
+        values[phi] = rng.uniform(-3.0, 3.0)
+        a = complex(sp.N(original.subs(values), 30))
+        b = complex(sp.N(expanded.subs(values), 30))
+        if not math.isclose(a.real, b.real, rel_tol=1e-12, abs_tol=1e-12 * (1 + abs(a))):
+            raise AssertionError(f"rewriting changed {original}: {a} != {b}")
+
+
+def readable_equations(equations: ReducedEquations) -> dict[str, Any]:
+    """The pieces to print: A, B, C, D and the Lambda coefficients, each made readable.
+
+    Returns ``{"A": {(j, k): expr}, ..., "Lambda1": {i: {(j, k): expr}}, ...}`` where each
+    dict maps the exponents of (phi', phi'') to a phi-dependent coefficient.
+    """
+    import sympy as sp
+
+    _, _, definitions, _ = _abbreviations()
+
+    def nice(expr):
+        rewritten = readable(expr)
+        _check_same(expr, rewritten, definitions)
+        return rewritten
+
+    dv1 = equations.dv1
+    pieces: dict[str, Any] = {
+        "A": {(1, 0): nice(dv1.get((1, 1, 0), sp.Integer(0)))},
+        "B": {
+            (0, 1): nice(-dv1.get((0, 0, 1), sp.Integer(0))),
+            (2, 0): nice(-dv1.get((0, 2, 0), sp.Integer(0))),
+        },
+        "C": {(0, 0): nice(-dv1.get((1, 0, 0), sp.Integer(0)))},
+        "D": {(1, 0): nice(dv1.get((0, 1, 0), sp.Integer(0)))},
+    }
+    known = {(1, 1, 0), (0, 0, 1), (0, 2, 0), (1, 0, 0), (0, 1, 0)}
+    if set(dv1) - known:
+        raise ValueError(f"v1' has unexpected terms {sorted(set(dv1) - known)}")
+    for name in ("lambda1", "lambda2"):
+        structure = getattr(equations, name)
+        by_power: dict[int, dict[tuple[int, int], sp.Expr]] = {2: {}, 1: {}, 0: {}}
+        for (i, j, k), coefficient in sorted(structure.items(), reverse=True):
+            by_power[i][(j, k)] = nice(coefficient)
+        pieces[name.replace("lambda", "Lambda")] = by_power
+    return pieces
+
+
+class _Printer:
+    """How one form prints symbols, expressions and assignments."""
+
+    def __init__(self, form: str):
+        import sympy as sp
+
+        from .symbols import J1, J2, M, b1, b2, c1, c2, ddphi, delta, dphi, eps, k1, k2, phi
+
+        self.form = form
+        S1, S2, G = sp.symbols("S1 S2 G", real=True)
+        if form == "latex":
+            names = {
+                phi: r"\varphi", dphi: r"\dot\varphi", ddphi: r"\ddot\varphi",
+                delta: r"\delta", eps: r"\varepsilon", J1: "J_1", J2: "J_2", M: "M",
+                c1: "c_1", c2: "c_2", b1: "b_1", b2: "b_2", k1: "k_1", k2: "k_2",
+                S1: "S_1", S2: "S_2", G: "G",
+            }  # fmt: skip
+            self._print = lambda e: sp.latex(e, symbol_names=names)
+        elif form == "text":
+            rename = {dphi: sp.Symbol("phi'"), ddphi: sp.Symbol("phi''")}
+            self._print = lambda e: sp.sstr(e.subs(rename)).replace("**", "^")
+        else:
+            self._print = lambda e: sp.sstr(e)
+        self._monomial_symbols = (dphi, ddphi)
+
+    def expr(self, e) -> str:
+        return self._print(e)
+
+    def term(self, powers: tuple[int, int], coefficient) -> str:
+        """coefficient * phi'^j * phi''^k, the coefficient bracketed if it is a sum."""
+        import sympy as sp
+
+        j, k = powers
+        monomial = self._monomial_symbols[0] ** j * self._monomial_symbols[1] ** k
+        body = self.expr(coefficient)
+        if monomial == 1:
+            return body
+        if isinstance(coefficient, sp.Add):
+            body = rf"\left({body}\right)" if self.form == "latex" else f"({body})"
+        times = " " if self.form == "latex" else "*" if self.form == "python" else " * "
+        return f"{self.expr(monomial)}{times}{body}"
+
+    def sum(self, terms: dict[tuple[int, int], Any]) -> str:
+        parts = [self.term(p, c) for p, c in terms.items() if c != 0]
+        return " + ".join(parts) if parts else "0"
+
+
+def build_forms(equations: ReducedEquations) -> dict[str, str]:
+    """The printed forms ``{"latex": ..., "python": ..., "text": ...}`` of the equations."""
+    pieces = readable_equations(equations)
+    return {form: _render(form, pieces) for form in FORMS}
+
+
+def _render(form: str, pieces: dict[str, Any]) -> str:
+    printer = _Printer(form)
+    (S1, S2, G), _, definitions, _ = _abbreviations()
+    abbreviations = [
+        ("S1", printer.expr(S1), printer.expr(definitions[S1])),
+        ("S2", printer.expr(S2), printer.expr(definitions[S2])),
+        ("G", printer.expr(G), printer.expr(definitions[G])),
+    ]
+    rows: list[tuple[str, str]] = [(name, value) for _, name, value in abbreviations]
+    rows += [(name, printer.sum(pieces[name])) for name in ("A", "B", "C", "D")]
+    lambda_rows = []
+    for i in (1, 2):
+        for power in (2, 1, 0):
+            lambda_rows.append(
+                (f"Lambda{i}_{power}", printer.sum(pieces[f"Lambda{i}"][power]), i, power)
+            )
+    if form == "python":
+        lines = [
+            "# The derived equations of the Roller Racer (rollerracer equations --form python).",
+            "# Inputs: phi, dphi, ddphi (phi', phi''), v1 and the reduced parameters",
+            "# J1, J2, M, c1, c2, delta, eps, k1, k2, b1, b2; sin and cos from math or numpy.",
+        ]
+        lines += [f"{name} = {value}" for name, value in rows]
+        lines.append("dv1 = (A - C)*v1 - B + D  # (2.6)")
+        for name, value, _, _ in lambda_rows:
+            lines.append(f"{name} = {value}")
+        for i in (1, 2):
+            lines.append(f"lambda{i} = Lambda{i}_2*v1**2 + Lambda{i}_1*v1 + Lambda{i}_0  # (2.5)")
+        return "\n".join(lines) + "\n"
+    if form == "text":
+        lines = [
+            "Reduced equation (2.6), derived, in the paper's reduced parameters:",
+            "  v1' = (A - C) v1 - B + D",
+            "where",
+        ]
+        lines += [f"  {name} = {value}" for name, value in rows]
+        lines += [
+            "",
+            "Multipliers (2.5): lambda_i = Lambda_i2 v1^2 + Lambda_i1 v1 + Lambda_i0, i = 1, 2",
+            "(lambda1 is the lateral force on wheel pair 1 along n1; the force on pair 2 is",
+            "-lambda2 n2), where",
+        ]
+        lines += [f"  Lambda_{i}{power} = {value}" for _, value, i, power in lambda_rows]
+        return "\n".join(lines) + "\n"
+    # latex
+    lines = [
+        "% The derived equations of the Roller Racer (rollerracer equations --form latex)",
+        r"\begin{align*}",
+        r"\dot v_1 &= (A - C)\, v_1 - B + D, \\",
+    ]
+    lines += [f"{name} &= {value}, \\\\" for name, value in rows]
+    lines.append(
+        r"\lambda_i &= \Lambda_i^{(2)} v_1^2 + \Lambda_i^{(1)} v_1 + \Lambda_i^{(0)},"
+        r" \quad i = 1, 2, \\"
+    )
+    for n, (_, value, i, power) in enumerate(lambda_rows):
+        end = "" if n == len(lambda_rows) - 1 else r" \\"
+        lines.append(rf"\Lambda_{i}^{{({power})}} &= {value}{end}")
+    lines.append(r"\end{align*}")
+    return "\n".join(lines) + "\n"
+
+
+def equations_json(equations: ReducedEquations) -> str:
+    """The full text of ``data/equations.json``."""
+    data = {
+        "generator": "python -m rollerracer.symbolic.codegen (rollerracer.symbolic.printing)",
+        "description": "printed forms of the derived reduced equation (2.6) and multipliers "
+        "(2.5) in the paper's reduced parameters",
+        "forms": build_forms(equations),
+    }
+    return json.dumps(data, indent=2, ensure_ascii=False) + "\n"
+
+
+def write_equations_data(equations: ReducedEquations, path: Path | None = None) -> Path:
+    """Write :func:`equations_json` to ``path`` (default :func:`data_path`), atomically."""
+    path = data_path() if path is None else Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_suffix(".tmp")
+    tmp.write_text(equations_json(equations), encoding="utf-8")
+    tmp.replace(path)
+    return path
