@@ -165,6 +165,32 @@ def test_asymptotic_law_spacing_and_convergence():
     assert law.time_spacing == pytest.approx(T * law.speed_spacing / gamma)
 
 
+@pytest.mark.parametrize("name, changes", [("fig5", {}), ("fig3", {}), ("fig5", {"M": 1.0})])
+def test_two_term_law_predicts_the_turns_without_any_quadrature_over_u(name, changes):
+    """Stationary phase with the O(1) amplitude: error ~ 1/u^2 (fig5: 0.71, 0.075, 0.021...)."""
+    _, pm = _pm(name, **changes)
+    law = turning_law(pm)
+    exact = predict_turn_times(pm, 4000.0)
+    two_term = law.turn_times(4000.0, order=2)
+    one_term = law.turn_times(4000.0, order=1)
+    assert two_term.size == one_term.size == exact.size >= 5
+    error2, error1 = np.abs(two_term - exact), np.abs(one_term - exact)
+    assert error2[0] < 1.0 and np.all(error2[1:] < 0.1)
+    assert np.all(error2 < 0.2 * error1)
+    u = pm.forcing_gain * (exact / T - 0.5)
+    assert error2[-1] * u[-1] ** 2 < 2 * error2[1] * u[1] ** 2  # the 1/u^2 decay
+
+
+def test_two_term_displacement_converges_faster():
+    _, pm = _pm("fig5")
+    law = turning_law(pm)
+    for u in (100.0, 300.0, 1000.0):
+        exact = complex(pm.displacement(u)[0])
+        e1 = abs(law.displacement(u, order=1) - exact) / abs(exact)
+        e2 = abs(law.displacement(u, order=2) - exact) / abs(exact)
+        assert e2 < 0.1 * e1 and e2 < 2e-3
+
+
 def test_asymptotic_law_needs_its_assumptions():
     _, pm = _pm("fig8")  # <G1> != 0
     with pytest.raises(InvalidParameterError, match="G1"):

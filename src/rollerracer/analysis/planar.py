@@ -48,7 +48,7 @@ import numpy as np
 from scipy.optimize import brentq
 
 from ..errors import InvalidParameterError
-from .period_map import PeriodMap
+from .period_map import PeriodMap, _interpolate
 from .viscous import ViscousAnalysis
 
 __all__ = [
@@ -283,6 +283,47 @@ def predict_turn_times(pm: PeriodMap, t_end: float, v1_0: float = 0.0, psi_0: fl
 # The asymptotic law (stationary phase)
 # --------------------------------------------------------------------------------------------
 @dataclass(frozen=True)
+class _Instant:
+    """Taylor data of the heading and of the amplitude at an aligned instant (sin phi = 0).
+
+    f = K1 and its first four derivatives at the instant; a0 = A0 and its first two
+    derivatives, A0 = E (1 - i c1 g) e^{i K2}; a1 = A1 = (E Ib (1 - i c1 g) - i c1 h) e^{i K2},
+    so that the integrand of F(u) is e^{i u K1} (u A0 + A1).
+    """
+
+    s: float
+    f: tuple[float, ...]
+    a0: tuple[complex, ...]
+    a1: complex
+
+    @property
+    def sigma(self) -> float:
+        return math.copysign(1.0, self.f[2])
+
+    def full(self, v: float, order: int) -> complex:
+        """The stationary-phase contribution of a full stationary point at speed v.
+
+        int G e^{i v K1} ~ sqrt(2 pi/(v |f2|)) e^{i(v f0 + sigma pi/4)} [G0 + (i/(v f2))
+        (G2/2 - G1 f3/(2 f2) - G0 f4/(8 f2) + 5 G0 f3^2/(24 f2^2))], with G = v A0 + A1
+        (the correction kept to O(1): the terms of A0 only).
+        """
+        f0, _, f2, f3, f4 = self.f
+        g0, g1, g2 = self.a0
+        amp = v * g0
+        if order >= 2:
+            amp += self.a1 + (1j / f2) * (g2 / 2 - g1 * f3 / (2 * f2) - g0 * f4 / (8 * f2)
+                                          + 5 * g0 * f3**2 / (24 * f2**2))
+        return (cmath.exp(1j * (v * f0 + self.sigma * math.pi / 4))
+                * math.sqrt(2 * math.pi / (v * abs(f2))) * amp)
+
+    def odd(self) -> complex:
+        """The O(1) odd term of a half-range stationary point, int_0^inf (leading in v)."""
+        _, _, f2, f3, _ = self.f
+        g0, g1, _ = self.a0
+        return 1j * (g1 / f2 - g0 * f3 / (3 * f2**2))
+
+
+@dataclass(frozen=True)
 class TurningLaw:
     """Large-speed asymptotics of the turns for a control with two aligned instants a period.
 
@@ -290,8 +331,8 @@ class TurningLaw:
         aligned_times: (s_a, s_b), the instants in [0, T) where sin(phi) = 0.
         swing: K1(s_b) - K1(s_a): the heading swing per unit speed between them.
         phase: the constant part of Delta(u) (see the module docstring).
-        speed_spacing: 2 pi / |swing|, the asymptotic spacing of the turn speeds.
-        time_spacing: T speed_spacing / gamma, the asymptotic spacing of the turn times.
+        heading_gain: K2(T), the heading advance per period (K1(T) = 0).
+        instants: the Taylor data of the two aligned instants (second-order law).
     """
 
     period: float
@@ -299,29 +340,80 @@ class TurningLaw:
     aligned_times: tuple[float, float]
     swing: float
     phase: float
+    heading_gain: float = 0.0
+    instants: tuple[_Instant, ...] = ()
 
     @property
     def speed_spacing(self) -> float:
+        """2 pi / |swing|: the asymptotic spacing of the turn speeds."""
         return 2.0 * math.pi / abs(self.swing)
 
     @property
     def time_spacing(self) -> float:
+        """T speed_spacing / gamma: the asymptotic spacing of the turn times."""
         return self.period * self.speed_spacing / abs(self.gain)
 
+    def displacement(self, u: float, order: int = 2) -> complex:
+        """Stationary-phase approximation of F(u) (order 1: leading term; 2: with O(1)).
+
+        An instant at s = 0 is shared by both ends of the period: its right half belongs to
+        the speed u, its left half to the speed u + gamma and the heading offset K2(T).
+        """
+        total = 0j
+        shift = cmath.exp(1j * self.heading_gain)
+        for inst in self.instants:
+            if inst.s == 0.0:
+                total += 0.5 * (inst.full(u, order) + shift * inst.full(u + self.gain, order))
+                if order >= 2:
+                    total += inst.odd() * (1.0 - shift)
+            else:
+                total += inst.full(u, order)
+        return total
+
     def turn_speeds(self, u_max: float, u_min: float = 0.0) -> np.ndarray:
-        """Asymptotic turn speeds in (u_min, u_max]: the u with Delta(u) = pi mod 2 pi."""
+        """Leading-order turn speeds in (u_min, u_max]: the u with Delta(u) = pi mod 2 pi."""
         lo, hi = sorted((self.swing * u_min + self.phase, self.swing * u_max + self.phase))
         m = np.arange(math.ceil((lo - math.pi) / (2 * math.pi)),
                       math.floor((hi - math.pi) / (2 * math.pi)) + 1)
         u = ((2 * m + 1) * math.pi - self.phase) / self.swing
         return np.sort(u[(u > u_min) & (u <= u_max)])
 
-    def turn_times(self, t_end: float, v1_0: float = 0.0) -> np.ndarray:
-        """Asymptotic turn times up to t_end for a run started with v1 = v1_0."""
+    def turn_times(self, t_end: float, v1_0: float = 0.0, order: int = 1) -> np.ndarray:
+        """Asymptotic turn times up to t_end for a run started with v1 = v1_0.
+
+        order 1: the closed form Delta(u) = pi mod 2 pi.  order 2: the zeros of the
+        projection of e^{i u K2(T)/gamma} F_as(u) (two-term stationary phase) on its
+        principal axis over the period-start speeds u >= speed_spacing / 4 (below, the
+        heading swing is too small for the expansion), located by Brent's method.
+        """
+        if order not in (1, 2):
+            raise InvalidParameterError(f"order must be 1 or 2, got {order!r}")
         T = self.period
-        u_max = v1_0 + self.gain * (t_end / T - 0.5)
-        u = self.turn_speeds(u_max, v1_0)
-        return T * (0.5 + (u - v1_0) / self.gain)
+        if order == 1:
+            u_max = v1_0 + self.gain * (t_end / T - 0.5)
+            u = self.turn_speeds(u_max, v1_0)
+        else:
+            u = self._turn_speeds_order2(t_end, v1_0)
+        return T * (0.5 + (np.asarray(u, dtype=float) - v1_0) / self.gain)
+
+    def _turn_speeds_order2(self, t_end: float, v1_0: float) -> np.ndarray:
+        T = self.period
+        n_periods = int(math.floor(t_end / T + 1e-12))
+        u_grid = v1_0 + self.gain * np.arange(n_periods)
+        # the expansion needs a heading swing u |swing| of order pi: start a quarter spacing up
+        u_grid = u_grid[u_grid >= 0.25 * self.speed_spacing]
+        if u_grid.size < 2:
+            return np.zeros(0)
+
+        def h(u: float) -> complex:
+            return cmath.exp(1j * u * self.heading_gain / self.gain) * self.displacement(u)
+
+        H = np.array([h(u) for u in u_grid])
+        rot = cmath.exp(-1j * motion_axis(H))
+        values = (H * rot).real
+        i = np.flatnonzero(np.signbit(values[:-1]) != np.signbit(values[1:]))
+        return np.array([brentq(lambda u: (h(u) * rot).real, u_grid[j], u_grid[j + 1],
+                                xtol=1e-12) for j in i])
 
 
 def turning_law(pm: PeriodMap) -> TurningLaw:
@@ -345,22 +437,35 @@ def turning_law(pm: PeriodMap) -> TurningLaw:
             continue
         zeros.append(brentq(lambda x: float(np.sin(control.phi(x))), s[i], s[i + 1],
                             xtol=1e-14))
-    zeros = sorted({round(z, 12) % T for z in zeros})
+    zeros = sorted({0.0 if abs(z) < 1e-12 or abs(z - T) < 1e-12 else z for z in zeros})
     if len(zeros) != 2:
         raise InvalidParameterError(
             f"the asymptotic turning law needs two instants with sin(phi) = 0 per period, "
             f"found {len(zeros)}"
         )
     K2T = float(pm.K2(T))
+    c1 = pm.model.params.c1
 
     def k2_at(z: float) -> float:
         return 0.5 * K2T if z == 0.0 else float(pm.K2(z))
 
-    def sigma(z: float) -> float:
-        k1pp = float(pm.g.deriv()(z)) * math.exp(float(pm.Ia(z)))  # K1'' = g' E at g = 0
-        return math.copysign(1.0, k1pp)
+    def A0(x):
+        return np.exp(pm.Ia(x)) * (1 - 1j * c1 * pm.g(x)) * np.exp(1j * pm.K2(x))
 
+    def A1(x):
+        E = np.exp(pm.Ia(x))
+        return ((E * pm.Ib(x) * (1 - 1j * c1 * pm.g(x)) - 1j * c1 * pm.h(x))
+                * np.exp(1j * pm.K2(x)))
+
+    a0_re = _interpolate(lambda x: A0(x).real, T)
+    a0_im = _interpolate(lambda x: A0(x).imag, T)
+    instants = []
+    for z in zeros:
+        f_local = tuple(float(pm.K1.deriv(k)(z)) if k else float(pm.K1(z)) for k in range(5))
+        a0 = tuple(complex((a0_re.deriv(k) if k else a0_re)(z),
+                           (a0_im.deriv(k) if k else a0_im)(z)) for k in range(3))
+        instants.append(_Instant(z, f_local, a0, complex(A1(z))))
     sa, sb = zeros
     swing = float(pm.K1(sb) - pm.K1(sa))
-    phase = k2_at(sb) - k2_at(sa) + (sigma(sb) - sigma(sa)) * math.pi / 4.0
-    return TurningLaw(T, pm.forcing_gain, (sa, sb), swing, phase)
+    phase = k2_at(sb) - k2_at(sa) + (instants[1].sigma - instants[0].sigma) * math.pi / 4.0
+    return TurningLaw(T, pm.forcing_gain, (sa, sb), swing, phase, K2T, tuple(instants))
