@@ -30,6 +30,9 @@ COMMANDS: tuple[str, ...] = (
     "analyze",
     "slip",
     "equations",
+    "reproduce",
+    "animate",
+    "plot",
 )
 
 PROG = "rollerracer"

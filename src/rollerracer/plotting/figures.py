@@ -278,6 +278,8 @@ class PanelSpec:
             then chosen by the turning analysis: it ends half a leg after the last turn shown.
         equal: equal axis scales (trajectory panels).
         what: one line on what the panel shows.
+        extra: panel-specific numbers (Fig. 5: the frame of fragment A, the width of B).
+        engine: the simulation engine (``"periodic"`` for the long frictionless runs).
     """
 
     name: str
@@ -289,6 +291,7 @@ class PanelSpec:
     equal: bool = True
     what: str = ""
     extra: Mapping[str, float] = field(default_factory=dict)
+    engine: str = "ode"
 
 
 #: Every panel of Figs 3-10, in the paper's order.
@@ -301,8 +304,8 @@ PANELS: dict[str, PanelSpec] = {
         PanelSpec("fig4b", "fig4b", "omega", 140.0, 100, what="ω(t), β = 3π/2"),
         PanelSpec("fig5", "fig5", "fragments", None, 160, turns=1,
                   what="path of P, fragments A and B",
-                  extra={"fragment_a_x": 250.0, "fragment_b_periods": 12.0}),
-        PanelSpec("fig6", "fig6", "trajectory", None, 160, turns=2, equal=False,
+                  extra={"fragment_a_x": 250.0, "fragment_b_periods": 12.0}, engine="periodic"),
+        PanelSpec("fig6", "fig6", "trajectory", None, 160, turns=2, equal=False, engine="periodic",
                   what="path of P over two turns"),
         PanelSpec("fig7", "fig7", "trajectory", 50.0, 100, what="path of P, α = 3/2"),
         PanelSpec("fig8", "fig8", "trajectory", None, 100, what="path of P, ⟨G1⟩ ≠ 0"),
@@ -353,14 +356,14 @@ class PanelRun:
         return float(self.traj.t[-1])
 
 
-def _span_after_turns(problem: Preset, count: int, rtol: float, atol: float) -> float:
+def _span_after_turns(problem: Preset, count: int, rtol: float, atol: float, engine: str) -> float:
     """End of a span that shows ``count`` turns: half a leg past the last of them."""
     from ..simulate import simulate
 
     T = problem.control.period
     starts = np.arange(0.0, problem.t_end + 1e-9, T)
     coarse = simulate(problem.params, problem.control, float(starts[-1]), **problem.initial,
-                      t_eval=starts, rtol=rtol, atol=atol)  # fmt: skip
+                      t_eval=starts, rtol=rtol, atol=atol, engine=engine)  # fmt: skip
     found = find_turns(coarse, T)
     if len(found) < count:
         return problem.t_end
@@ -375,12 +378,17 @@ def simulate_panel(
     *,
     rtol: float = 1e-10,
     atol: float = 1e-12,
-    engine: str = "ode",
+    engine: str | None = None,
+    fine: bool = True,
+    per_period: int | None = None,
 ) -> PanelRun:
     """Run the simulation of panel ``name`` (its preset, time span and sampling).
 
     ``overrides`` are ``--set``-style changes of the preset (e.g. ``{"c1": 1, "c2": 2}``), used
-    to test other readings of a printed figure.
+    to test other readings of a printed figure. ``engine`` defaults to the panel's;
+    ``fine=False`` skips the refinement of the sampling that resolves every loop of a drawn
+    path (enough for the numbers of a check, not for a picture); ``per_period`` replaces the
+    panel's samples per period.
     """
     from ..presets import preset
     from ..simulate import simulate
@@ -391,14 +399,16 @@ def simulate_panel(
         problem = problem.with_overrides({"t_end": spec.t_end})
     if overrides:
         problem = problem.with_overrides(dict(overrides))
+    engine = spec.engine if engine is None else engine
     t_end = problem.t_end
     if spec.turns:
-        t_end = _span_after_turns(problem, spec.turns, rtol, atol)
+        t_end = _span_after_turns(problem, spec.turns, rtol, atol, engine)
     T = problem.control.period
-    samples = max(201, int(math.ceil(t_end / T * spec.per_period)) + 1)
+    per_period = spec.per_period if per_period is None else int(per_period)
+    samples = max(201, int(math.ceil(t_end / T * per_period)) + 1)
     traj = simulate(problem.params, problem.control, t_end, **problem.initial,
                     samples=samples, rtol=rtol, atol=atol, engine=engine)  # fmt: skip
-    if spec.kind in ("trajectory", "fragments"):
+    if fine and spec.kind in ("trajectory", "fragments"):
         # resolve the loops: the heading may turn by at most MAX_TURN_PER_SAMPLE per sample
         turn = float(np.max(np.abs(np.diff(traj.psi)))) if len(traj) > 1 else 0.0
         if turn > MAX_TURN_PER_SAMPLE:

@@ -1,0 +1,65 @@
+"""``rollerracer animate``: a top-down animation of a run (GIF or MP4)."""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+from .common import add_problem_options, positive_float, positive_int, resolve_problem
+
+HELP = "write a top-down animation of the racer (GIF, or MP4 with the 'video' extra)"
+
+#: output samples of the run per frame (the trail and interpolation use them)
+SAMPLES_PER_FRAME = 20
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:
+    """Add the ``animate`` command."""
+    parser = subparsers.add_parser(
+        "animate",
+        help=HELP,
+        description="Simulate one run and draw it from above: platform 1 (P-C1), platform 2 "
+        "(P-C2), the wheel pairs as bars across C1 and C2, the hinge P and its trail, with "
+        "the time and v1. The whole run is shown in --duration seconds at --fps frames per "
+        "second; the view follows the racer when it leaves the frame. .gif files are "
+        "written with Pillow; .mp4 files need the ffmpeg of imageio-ffmpeg "
+        "(pip install 'rollerracer[video]').",
+        epilog="Example: rollerracer animate --preset fig5 --t-end 150 --out fig5.gif",
+    )
+    add_problem_options(parser)
+    group = parser.add_argument_group("animation")
+    group.add_argument(
+        "--out", metavar="FILE", type=Path, required=True,
+        help="output file, FILE.gif or FILE.mp4",
+    )  # fmt: skip
+    group.add_argument(
+        "--fps", metavar="N", type=positive_int(1), default=15,
+        help="frames per second (default: 15)",
+    )  # fmt: skip
+    group.add_argument(
+        "--duration", metavar="SECONDS", type=positive_float, default=10.0,
+        help="length of the animation in seconds; frames = fps x duration (default: 10)",
+    )  # fmt: skip
+    group.add_argument(
+        "--size", metavar="PIXELS", type=positive_int(64), default=480,
+        help="width and height of a frame in pixels (default: 480)",
+    )  # fmt: skip
+    group.add_argument("--quiet", action="store_true", help="no progress bar")
+    parser.set_defaults(func=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    """Resolve the problem, check the output, simulate and animate."""
+    from ..plotting.animate import _check_output, animate
+    from ..simulate import simulate
+
+    problem = resolve_problem(args)
+    _check_output(args.out)  # unknown type, unwritable folder, missing ffmpeg: fail first
+    frames = max(2, round(args.fps * args.duration))
+    traj = simulate(problem.params, problem.control, problem.t_end, **problem.initial,
+                    samples=max(2001, SAMPLES_PER_FRAME * frames))  # fmt: skip
+    result = animate(traj, args.out, fps=args.fps, duration=args.duration,
+                     progress=not args.quiet, size_px=args.size,
+                     title=f"{problem.name}: t in [0, {problem.t_end:g}]")  # fmt: skip
+    print(f"wrote {result.frames} frames ({result.fps} fps) to {result.path}")
+    return 0
