@@ -514,27 +514,46 @@ def reproduce(
 #: What the report says about each figure beyond its tables (no numbers: those are computed).
 NOTES: dict[str, str] = {
     "fig3a": "The speed grows linearly with ripples, as Proposition 1 says and the print "
-    "shows. The slope of the run is a few per cent above the printed one; the table of other "
-    "readings below shows whether a misprinted parameter explains it.",
+    "shows. The slope of the run is a few per cent above the printed one: the tables below "
+    "give the size of the difference, and the other readings show that no single "
+    "misprinted parameter tried explains it better than the print (reading error of the "
+    "slope, or a slightly different parameter, remain possible).",
+    "fig3b": "λ1 agrees with the print. λ2 as printed is the negative of the library's λ2 "
+    "(its peaks fall where the run has troughs): the paper's sign of the multiplier of f2 "
+    "is the opposite of ours (λ2 here is the multiplier of f2 exactly as normalised in "
+    "(2.4), the force on wheel pair 2 being −λ2 n2). The other readings of Fig. 3 show that "
+    "reading λ2 with the opposite sign makes almost all readings agree.",
     "fig4a": "ω oscillates about zero (⟨G1⟩ = 0) with an amplitude growing with v1, as printed.",
     "fig4b": "The panel is labelled β = 3π/2 while the caption repeats β = 0; the run follows "
     "the panel and reproduces its linearly growing mean of ω (⟨G1⟩ ≠ 0).",
     "fig5": "Colours: blue before the first turn, red after it, found by the turning analysis "
     "(sign change of the per-period displacement along the mean direction of motion). The "
-    "run turns when v1 reaches its critical value, as the text says, but farther away than "
-    "printed; see the other readings.",
+    "run turns when v1 reaches its critical value, as the text says, but much farther away "
+    "than printed. Of the readings tried, c1 = 1 (the c1 of Fig. 9) comes closest to the "
+    "printed turning points, without matching them within the tolerance.",
     "fig6": "Black after the second turn. The printed extents of Fig. 6 and the turning point "
     "printed in Fig. 5 are not consistent with each other (Fig. 5 turns beyond the right end "
     "of Fig. 6's x range), so at most one of them can be matched by one run.",
     "fig7": "No directed motion: loops and tight circles near the origin, as printed. The "
     "racer speeds up without bound, so the extent of the path depends on the time span, "
     "which is not printed; the other readings scan it.",
-    "fig8": "Bounded-looking motion with ⟨G1⟩ ≠ 0. Without friction v1 still grows, so the "
-    "pattern keeps changing with the span.",
+    "fig8": "Without friction v1 still grows, so the pattern keeps changing with the span; "
+    "the run leaves the printed frame. None of the readings tried reproduces the printed "
+    "rosette: this figure remains unexplained.",
     "fig9a": "With friction v1 tends to a periodic solution (Proposition 2), as printed; the "
-    "key numbers include its mean, minimum and maximum from the period map.",
-    "fig10a": "Directed motion with a lateral oscillation as printed; the extent along x "
-    "depends on the time span, which is not printed.",
+    "key numbers include its mean, minimum and maximum from the period map. With the "
+    "caption's β = π/2 the run's v1 swings much more than the printed thin band and λ1 is "
+    "one-sided; with β = 0 (see the other readings) λ1 and λ2 become symmetric with the "
+    "printed amplitudes and the band narrows towards the print.",
+    "fig10a": "The caption's parameters (J1 = 2, c2 = 3, δ = 2) give a much slower racer than "
+    "printed. The other readings show that the panel matches the parameters of Fig. 9 "
+    "(with this panel's α and β) over about forty periods.",
+    "fig10b": "Neither the caption's parameters nor those of Fig. 9 reproduce the printed "
+    "extent over the spans tried.",
+    "fig10c": "The printed annulus is what the parameters of Fig. 9 give with α = 1/3 and "
+    "β = π/2 (the caption's values): it is the path of the run of Fig. 9 (see the other "
+    "readings; the period map's circle of the period-start points in the key numbers of "
+    "Fig. 9 has the same centre).",
 }
 
 
