@@ -153,7 +153,7 @@ def plot_multipliers(traj: Trajectory, ax: Axes | None = None, *, title: str | N
     ax.plot(traj.t, traj.lambda1, **STYLE["lambda1"], label=QUANTITIES["lambda1"])
     ax.plot(traj.t, traj.lambda2, **STYLE["lambda2"], label=QUANTITIES["lambda2"])
     ax.set_xlim(float(traj.t[0]), float(traj.t[-1]))
-    ax.legend(loc="upper left", fontsize=8, frameon=False, ncols=2)
+    ax.legend(loc="best", fontsize=8, framealpha=0.85, ncols=2)
     return _finish(ax, r"$t$", r"$\lambda_1,\ \lambda_2$", title)
 
 
@@ -314,7 +314,7 @@ PANELS: dict[str, PanelSpec] = {
                   what="λ1(t), λ2(t) with viscous friction"),
         PanelSpec("fig10a", "fig10a", "trajectory", None, 60, equal=False,
                   what="path of P, friction, α = 1/3, β = 0"),
-        PanelSpec("fig10b", "fig10b", "trajectory", None, 60,
+        PanelSpec("fig10b", "fig10b", "trajectory", None, 60, equal=False,
                   what="path of P, friction, α = 3/2, β = 0"),
         PanelSpec("fig10c", "fig10c", "trajectory", None, 100,
                   what="path of P, friction, α = 3/2, β = π/2"),
@@ -475,6 +475,11 @@ def fragment_spans(run: PanelRun) -> tuple[tuple[float, float], tuple[float, flo
     return a, b
 
 
+def square_figure(spec: PanelSpec) -> bool:
+    """Whether a panel is drawn in a square figure (paths with equal axis scales)."""
+    return spec.kind == "trajectory" and spec.equal
+
+
 def paper_panel(name: str, run: PanelRun | None = None, fig: Figure | None = None) -> Figure:
     """Draw panel ``name`` of the paper (see :data:`PANELS`) and return its Figure.
 
@@ -504,12 +509,12 @@ def paper_panel(name: str, run: PanelRun | None = None, fig: Figure | None = Non
         fig.suptitle(_title(run, label), fontsize=STYLE["title_size"])
         return fig
     if fig is None:
-        square = spec.kind == "trajectory" and spec.equal
+        square = square_figure(spec)
         fig, axes = _new_figure(STYLE["figsize_square"] if square else STYLE["figsize"])
     else:
         axes = [fig.subplots()]
     ax = axes[0]
-    title = _title(run, label)
+    title = _title(run, label, width=64 if square_figure(spec) else 78)
     if spec.kind == "v1":
         plot_v1(run.traj, ax, title=title)
     elif spec.kind == "multipliers":
