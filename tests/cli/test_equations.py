@@ -116,8 +116,7 @@ def test_readable_removes_trigonometric_identities():
 
 @pytest.mark.slow
 def test_stored_forms_are_up_to_date():
-    from rollerracer.symbolic.quasi_velocity import derive
-    from rollerracer.symbolic.reduction import reduce_derivation
+    from rollerracer.symbolic.codegen import reduced_equations
 
-    equations = reduce_derivation(derive())
+    equations = reduced_equations()  # shared with tests/symbolic/test_codegen.py
     assert printing.data_path().read_text(encoding="utf-8") == printing.equations_json(equations)

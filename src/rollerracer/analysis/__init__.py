@@ -1,6 +1,7 @@
 """Analysis of the Roller Racer over all time: period map, asymptotics, planar motion."""
 
 from .frictionless import FrictionlessAnalysis, P_closed_form, discriminant, frictionless
+from .grid import GridResult, grid_quantities
 from .period_map import PeriodMap, period_map
 from .planar import (
     PeriodicMotion,
@@ -36,4 +37,6 @@ __all__ = [
     "turning_law",
     "AnalysisResult",
     "analyze",
+    "GridResult",
+    "grid_quantities",
 ]

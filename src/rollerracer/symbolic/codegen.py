@@ -15,6 +15,7 @@ quantity, in the monomial order given by the matching ``*_TERMS`` tuple:
 from __future__ import annotations
 
 import argparse
+import functools
 from pathlib import Path
 
 import sympy as sp
@@ -66,9 +67,15 @@ def _function_source(name: str, structure: Structure) -> str:
     return "\n".join(lines)
 
 
+@functools.cache
+def reduced_equations() -> ReducedEquations:
+    """Route 1 derived and reduced (about a minute; cached so one process derives once)."""
+    return reduce_derivation(derive())
+
+
 def generate_source(equations: ReducedEquations | None = None) -> str:
     """The full text of ``_generated.py`` (runs the derivation unless given one)."""
-    equations = equations or reduce_derivation(derive())
+    equations = equations or reduced_equations()
     functions = [
         _function_source(name, getattr(equations, name)) for name in ("dv1", "lambda1", "lambda2")
     ]
@@ -88,7 +95,7 @@ def main(argv: list[str] | None = None) -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--check", action="store_true", help="fail if a file differs")
     args = parser.parse_args(argv)
-    equations = reduce_derivation(derive())  # derived once, for both outputs
+    equations = reduced_equations()  # derived once, for both outputs
     outputs = (
         (generated_path(), generate_source(equations)),
         (data_path(), equations_json(equations)),
