@@ -26,22 +26,13 @@ from .control import Control
 from .errors import IntegrationError, InvalidParameterError
 from .model import Model
 from .params import PhysicalParams, ReducedParams
+from .params import _as_float as _finite
 from .trajectory import Trajectory
 
 ENGINES = ("ode", "periodic", "auto")
 #: horizons (in periods) beyond which ``engine="auto"`` chooses the periodic engine
 AUTO_PERIODIC_AFTER = 50
 DEFAULT_SAMPLES = 2001
-
-
-def _finite(name: str, value: float) -> float:
-    try:
-        value = float(value)
-    except (TypeError, ValueError):
-        raise InvalidParameterError(f"{name} must be a number, got {value!r}") from None
-    if not math.isfinite(value):
-        raise InvalidParameterError(f"{name} must be finite, got {value!r}")
-    return value
 
 
 def sample_times(t_end: float, samples: int | None, t_eval: ArrayLike | None) -> np.ndarray:
