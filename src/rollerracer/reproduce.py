@@ -472,7 +472,7 @@ def reproduce(
             traj = simulate(p.params, p.control, ANIMATION["t_end"], **p.initial,
                             samples=ANIMATION["samples"], rtol=RTOL, atol=ATOL)  # fmt: skip
             animate(traj, gif, fps=ANIMATION["fps"], duration=ANIMATION["duration"],
-                    progress=progress, title=f"{p.figure}: {p.description[:60]}")  # fmt: skip
+                    progress=progress, title=f"{p.figure}: {p.description}")  # fmt: skip
             manifest["animation_hash"] = _hash(anim_inputs)
             _save_manifest(out_dir, manifest)
         files.append(gif)

@@ -16,6 +16,7 @@ written atomically; a progress bar goes to stderr.
 from __future__ import annotations
 
 import sys
+import textwrap
 from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING
@@ -179,7 +180,8 @@ def animate(
     ax.set_ylabel("y")
     ax.grid(True, **STYLE["grid"])
     if title:
-        fig.suptitle(title, fontsize=9, y=0.985)
+        # wrapped so a long description fits the small animation frame
+        fig.suptitle(textwrap.fill(title, 70), fontsize=8, y=0.99)
     (trail,) = ax.plot([], [], color="0.55", linewidth=0.7)
     (body1,) = ax.plot([], [], color="tab:blue", linewidth=2.5, solid_capstyle="round",
                       label="platform 1 (P-C1)")  # fmt: skip
