@@ -499,9 +499,6 @@ def reproduce(
 
     md, html_path = write_report(out_dir, names, formats, manifest, comparisons, check_results)
     files += [md, html_path]
-    n_agree = sum(c.agrees for c in comparisons)
-    _log(progress, f"wrote {len(files)} files to {out_dir} "
-                   f"({n_agree} of {len(comparisons)} readings agree)")  # fmt: skip
     return ReproductionResult(
         out_dir=out_dir, files=tuple(files), comparisons=comparisons, checks=check_results,
         computed=tuple(computed), skipped=tuple(skipped), report_md=md, report_html=html_path,
