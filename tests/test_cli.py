@@ -10,26 +10,11 @@ import sys
 
 import numpy as np
 import pytest
+from cli_helpers import assert_one_line_error, run
 
 import rollerracer
-from rollerracer.cli import COMMANDS, main
+from rollerracer.cli import COMMANDS
 from rollerracer.trajectory import REQUIRED_COLUMNS
-
-
-def run(capsys, *argv):
-    code = main(list(argv))
-    out, err = capsys.readouterr()
-    return code, out, err
-
-
-def assert_one_line_error(code, err, *fragments):
-    assert code == 2
-    lines = err.splitlines()
-    assert len(lines) == 1, err
-    assert lines[0].startswith("rollerracer: error: ")
-    assert "Traceback" not in err
-    for fragment in fragments:
-        assert fragment in lines[0]
 
 
 def test_commands_are_registered_modules():

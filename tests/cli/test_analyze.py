@@ -10,17 +10,12 @@ import json
 
 import numpy as np
 import pytest
+from cli_helpers import run
 
 import rollerracer as rr
 from rollerracer.analysis import analyze
 from rollerracer.analysis.summary import RESULT_KEYS
-from rollerracer.cli import COMMANDS, main
-
-
-def run(capsys, *argv):
-    code = main(list(argv))
-    out, err = capsys.readouterr()
-    return code, out, err
+from rollerracer.cli import COMMANDS
 
 
 def test_analyze_is_registered():

@@ -8,17 +8,11 @@ import sys
 
 import numpy as np
 import pytest
+from cli_helpers import run
 
 from rollerracer import ReducedParams
-from rollerracer.cli import main
 from rollerracer.model import Model
 from rollerracer.symbolic import printing
-
-
-def run(capsys, *argv):
-    code = main(list(argv))
-    out, err = capsys.readouterr()
-    return code, out, err
 
 
 @pytest.mark.parametrize(

@@ -3,15 +3,10 @@
 from __future__ import annotations
 
 import pytest
+from cli_helpers import run
 from PIL import Image
 
-from rollerracer.cli import COMMANDS, main
-
-
-def run(capsys, *argv):
-    code = main([str(a) for a in argv])
-    out, err = capsys.readouterr()
-    return code, out, err
+from rollerracer.cli import COMMANDS
 
 
 def test_commands_are_registered():

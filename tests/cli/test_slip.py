@@ -5,24 +5,7 @@ from __future__ import annotations
 import json
 
 import pytest
-
-from rollerracer.cli import main
-
-
-def run(capsys, *argv):
-    code = main(list(argv))
-    out, err = capsys.readouterr()
-    return code, out, err
-
-
-def assert_one_line_error(code, err, *fragments):
-    assert code == 2
-    lines = err.splitlines()
-    assert len(lines) == 1, err
-    assert lines[0].startswith("rollerracer: error: ")
-    assert "Traceback" not in err
-    for fragment in fragments:
-        assert fragment in lines[0]
+from cli_helpers import assert_one_line_error, run
 
 
 def test_no_slip(capsys):
