@@ -8,11 +8,13 @@ Run from the repository root (needs the explorer and test extras and Debian's ch
 What is measured: ``rollerracer explore --port 0 --no-browser`` runs in a subprocess; headless
 Chromium (Playwright) opens the page, sets the preset and t_end, then presses the arrow keys
 on the alpha slider's handle (one step of 0.01 each, alternately right and left). Inside the
-browser, the time of the keydown and the time at which the plotted ``trajectory`` data source
-holds new data are taken with ``performance.now()`` (polled every 5 ms); "painted" adds the
-two animation frames after which the new data are on screen. The latency therefore covers
-the widget event to the server, the background run (``rr.simulate``), the transfer of every
-column and the redraw; the ``analyze`` summary follows separately and is not included.
+browser, ``performance.now()`` is taken at the keydown, when the plotted ``trajectory`` data
+source receives the new run ("data in page", from a listener on the source's change signal),
+and at the start of the second animation frame after that ("painted": the figures paint the
+new data in the first frame, so it is on screen when the second begins). The latency
+therefore covers the widget event to the server, the background run (``rr.simulate``), the
+transfer of every column and the redraw of the figures shown; the ``analyze`` summary follows
+separately and is not included.
 
 For comparison the same run alone (``rr.simulate`` in this process, same parameters) is
 timed with ``time.perf_counter``, once bare and once with the columns the page plots (the
@@ -52,18 +54,26 @@ ARGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-f
 CASES = [("fig3", 50.0), ("fig9", 100.0), ("fig5", 200.0), ("fig10b", 200.0)]
 ENGINES = ["periodic", "ode"]
 
+# Installed once: the moment the plotted `trajectory` source gets new data, and the second
+# animation frame after it. The figures' own handlers of that change run first and ask for
+# their paint in the next animation frame, so the first frame paints them and the second
+# begins after it is on screen.
+HOOK = """() => {
+    const source = Bokeh.documents[0].get_model_by_name('trajectory');
+    source.properties.data.change.connect(() => {
+        window.__rrData = performance.now();
+        requestAnimationFrame(() => requestAnimationFrame(() => {
+            window.__rrPainted = performance.now();
+        }));
+    });
+}"""
 ARM = """() => {
-    window.__rrKey = null;
-    window.__rrSeen = Bokeh.documents[0].get_model_by_name('trajectory').data.v1;
+    window.__rrKey = window.__rrData = window.__rrPainted = null;
     document.addEventListener('keydown', () => { window.__rrKey = performance.now(); },
                               {capture: true, once: true});
 }"""
-CHANGED = """() => {
-    const v1 = Bokeh.documents[0].get_model_by_name('trajectory').data.v1;
-    return v1 !== window.__rrSeen ? performance.now() : false;
-}"""
-PAINTED = """() => new Promise(resolve => requestAnimationFrame(
-    () => requestAnimationFrame(() => resolve(performance.now()))))"""
+PAINTED = "() => window.__rrPainted !== null"
+TIMES = "() => [window.__rrKey, window.__rrData, window.__rrPainted]"
 
 
 def cpu_seconds(pid: int) -> float:
@@ -117,9 +127,8 @@ def measure(page, reps: int, server: int) -> tuple[list[float], list[float], flo
         page.evaluate(ARM)
         handle.focus()
         handle.press("ArrowRight" if i % 2 == 0 else "ArrowLeft")
-        changed = page.wait_for_function(CHANGED, polling=5, timeout=60_000).json_value()
-        shown = page.evaluate(PAINTED)
-        key = page.evaluate("() => window.__rrKey")
+        page.wait_for_function(PAINTED, polling=50, timeout=60_000)
+        key, changed, shown = page.evaluate(TIMES)
         data.append(changed - key)
         painted.append(shown - key)
         time.sleep(0.3)  # let the summary of this run finish before the next press
@@ -131,7 +140,7 @@ def settle(page, action) -> None:
     """Do ``action`` and wait until the plotted data have changed and the page is idle."""
     page.evaluate(ARM)
     action()
-    page.wait_for_function(CHANGED, polling=20, timeout=120_000)
+    page.wait_for_function(PAINTED, polling=50, timeout=120_000)
     time.sleep(1.0)
 
 
@@ -151,7 +160,9 @@ def alone(name: str, t_end: float, engine: str, reps: int) -> tuple[float, float
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--reps", type=int, default=7)
+    parser.add_argument("--reps", type=int, default=7, help="presses per row (default 7)")
+    parser.add_argument("--engines", nargs="+", default=ENGINES, choices=ENGINES,
+                        help="engines to measure (default: %(default)s)")
     args = parser.parse_args()
     from playwright.sync_api import sync_playwright
 
@@ -168,8 +179,9 @@ def main() -> None:
             page.wait_for_function("() => window.Bokeh && Bokeh.documents.length > 0 && "
                                    "Bokeh.documents[0].get_model_by_name('trajectory')"
                                    ".data.t.length > 0", timeout=120_000)
+            page.evaluate(HOOK)
             time.sleep(1.0)
-            for engine in ENGINES:
+            for engine in args.engines:
                 page.locator(".rr-engine select").select_option(engine)
                 time.sleep(1.5)
                 for name, t_end in CASES:

@@ -150,6 +150,12 @@ def wait_for_new_summary(page, before: dict[str, list]) -> dict[str, list]:
     return source(page, "summary")
 
 
+def table_rows(page) -> list[list[str]]:
+    """The rows the summary table shows on screen, as the texts of their cells."""
+    rows = page.locator(".slick-row")
+    return [row.locator(".slick-cell").all_text_contents() for row in rows.all()]
+
+
 def text(page, css: str) -> str:
     """The text of a Panel component (its content lives in a shadow root)."""
     return page.locator(css).first.evaluate(

@@ -13,7 +13,7 @@ import socket
 import numpy as np
 import pytest
 
-pytest.importorskip("panel")
+pn = pytest.importorskip("panel")
 
 from cli_helpers import assert_one_line_error, run  # noqa: E402
 
@@ -170,10 +170,22 @@ def test_time_slider_moves_the_vehicle():
     assert all(span.location == traj.t[100] for span in e.spans)
 
 
+def tab_titles(e: Explorer) -> list[str]:
+    """The titles of the explorer's tabs, as the page's Bokeh model has them."""
+    return [panel.title for panel in e.tabs.get_root().tabs]
+
+
 def test_optional_columns_get_their_own_plots():
-    """Columns beyond the base ones (here the wheel angles of a run with known wheel radii)
-    are plotted too: one more figure each, fed by the same data source."""
+    """Columns beyond the base ones are plotted too, in tabs beside the motion's: the energy
+    columns of every run under "hinge"; the wheel angles of a run with known wheel radii
+    under "wheels", one figure for the four. All are fed by the same data source."""
     e = Explorer(preset="fig3")
+    assert tab_titles(e) == ["motion", "hinge"]
+    hinge = {pane.object.title.text: pane.object for pane in e.tabs.objects[1].objects}
+    lines = {title: sorted(r.glyph.y for r in fig.renderers) for title, fig in hinge.items()}
+    assert sorted(lines.values()) == [["dissipated", "kinetic_energy", "work"], ["power"],
+                                      ["torque"]]
+    assert all(r.data_source is e.source for fig in hinge.values() for r in fig.renderers)
     base = len(e.spans)
     physical = rr.PhysicalParams(m1=1.0, m2=2.0, a1=0.5, a2=0.2, c1=2.0, c2=1.0, I1=0.3,
                                  I2=0.4, b1=0.5, b2=0.5, h1=0.2, h2=0.2)
@@ -183,11 +195,44 @@ def test_optional_columns_get_their_own_plots():
     assert set(pb.extra_columns(traj)) == {*wheels, *energy}
     from rollerracer.explorer.app import _Run
 
-    before = len(e.extra_box.objects)
     e._apply_run(_Run(pb.inputs_from_preset("fig3"), e.problem, traj, 0.0))
     # the energy columns were already there for the preset's run; the wheels are new
-    assert len(e.extra_box.objects) == before + 4 and len(e.spans) == base + 4
+    assert tab_titles(e) == ["motion", "hinge", "wheels"]
+    (wheel_pane,) = e.tabs.objects[2].objects
+    assert sorted(r.glyph.y for r in wheel_pane.object.renderers) == list(wheels)
+    assert len(e.spans) == base + 1
     assert set(e.source.data) == set(traj.columns)
+
+
+def test_the_page_shows_the_models_the_explorer_updates():
+    """The Bokeh document of the page holds the very table, sources and figures the
+    explorer writes to (a copy would keep its first state), with the summary's rows."""
+    from bokeh.document import Document
+    from bokeh.models import ColumnDataSource, DataTable
+
+    e = Explorer(preset="fig9")
+    root = e.__panel__().get_root(Document())
+    (table,) = root.select({"type": DataTable})
+    assert table is e.summary_grid and table.view is e.summary_view
+    shown = len(e.summary_view.filter.indices)
+    assert 0 < shown < len(e.summary_source.data["key"]) and table.height == 26 * (shown + 1) + 4
+    sources = {s.name: s for s in root.select({"type": ColumnDataSource}) if s.name}
+    assert sources["trajectory"] is e.source and sources["summary"] is e.summary_source
+    assert e.path_figure in set(root.select({"type": type(e.path_figure)}))
+
+
+def test_browser_changes_reach_the_explorer_without_panel_s_delay():
+    """Panel waits ``_debounce`` ms before it passes a browser change on; the explorer's
+    inputs set it to 0. The check that Panel still reads that attribute guards the setting
+    against a Panel release that renames it."""
+    import inspect
+
+    assert "self._debounce" in inspect.getsource(pn.reactive.Syncable._server_change)
+    e = Explorer(preset="fig3")
+    for widget in (e.param_widgets["J1"], e.harmonic_widgets["alpha"], e.t_end, e.engine,
+                   e.initial_widgets["v1_0"], e.fourier_widgets["cos"]):
+        parts = list(widget.select(pn.reactive.Syncable))
+        assert parts and all(part._debounce == 0 for part in parts), widget
 
 
 # ------------------------------------------------------------------------ the command

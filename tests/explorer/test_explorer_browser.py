@@ -21,6 +21,7 @@ pytest.importorskip("playwright")
 
 import rollerracer as rr  # noqa: E402
 from rollerracer.analysis.summary import analyze  # noqa: E402
+from rollerracer.explorer.app import LONG_TEXT  # noqa: E402
 from rollerracer.explorer.problem import ECHO_KEYS  # noqa: E402
 from rollerracer.io import load_config  # noqa: E402
 from rollerracer.trajectory import load_csv  # noqa: E402
@@ -32,6 +33,7 @@ from .browser_helpers import (  # noqa: E402
     explorer_server,
     open_page,
     source,
+    table_rows,
     text,
     type_value,
     wait_for_new_run,
@@ -95,6 +97,11 @@ def test_slider_play_and_numbers(tmp_path):
         assert_plotted(first, library_run(fig3))
         first_summary = source(page, "summary")
         assert_summary(first_summary, fig3)
+        # The table on screen shows the summary's short rows (sentences go below it).
+        summary = dict(zip(first_summary["key"], first_summary["value"], strict=True))
+        shown = table_rows(page)
+        assert shown and {k: v for k, v in shown} == {
+            k: v for k, v in summary.items() if len(v) <= LONG_TEXT}
         page.screenshot(path=tmp_path / "explorer-fig3.png", full_page=True)
 
         # The vehicle at the last sample: platforms of lengths c1, c2 from the hinge P.
@@ -196,3 +203,30 @@ def test_downloads_round_trip_through_simulate(tmp_path):
     assert list(page_csv) == list(cli_csv)
     for column in cli_csv:
         np.testing.assert_array_equal(page_csv[column], cli_csv[column], err_msg=column)
+
+
+def test_busy_ring_for_a_long_run_and_the_hinge_tab(tmp_path):
+    """A run slower than the busy delay turns the busy ring on until its plots and summary
+    are on the page; the "hinge" tab, drawn when opened, plots the energy columns of the
+    run on the page (the library's, like every plotted column)."""
+    with explorer_server("--preset", "fig3") as (proc, url), chromium(tmp_path / "p") as page:
+        open_page(page, url)
+        before = source(page, "trajectory")
+        page.locator(".rr-engine select").select_option("ode")
+        before = wait_for_new_run(page, before)
+        type_value(page, "t_end", "500")  # 0.5-3 s of DOP853 at rtol 1e-10, load permitting
+        page.locator(".rr-spin").wait_for(state="attached")
+        data = wait_for_new_run(page, before)
+        page.locator(".rr-spin").wait_for(state="detached", timeout=120_000)
+        problem = rr.preset("fig3").with_overrides({"t_end": 500.0})
+        expected = rr.simulate(problem.params, problem.control, problem.t_end, engine="ode",
+                               samples=SAMPLES, **problem.initial)
+        assert_plotted(data, expected)
+
+        titles = """() => Bokeh.documents[0].all_models.size && [...Bokeh.documents[0]
+            .all_models].filter(m => m.type === 'Title').map(m => m.text)"""
+        assert "tau(t): hinge torque" not in page.evaluate(titles)  # not drawn until opened
+        page.locator(".bk-tab", has_text="hinge").click()
+        page.wait_for_function(f"() => ({titles})().includes('tau(t): hinge torque')")
+        assert proc.poll() is None
+        page.screenshot(path=tmp_path / "explorer-hinge.png", full_page=True)

@@ -53,6 +53,14 @@ T_END_SLIDER = (1.0, 5000.0, 1.0)
 PLAY_FRAMES = 200
 #: values longer than this many characters are shown below the summary table, not in it
 LONG_TEXT = 40
+#: Panel waits 50 ms after a change from the browser before it tells the watchers, to merge a
+#: burst of changes; the explorer keeps only the newest request anyway (:class:`_Latest`), so
+#: its inputs pass changes on at once (the wait was a sixth of a slider's latency in
+#: benchmarks/bench_explorer.py).
+INPUT_DEBOUNCE_MS = 0
+#: A run that is on the page within this many milliseconds shows no busy indicator: showing and
+#: hiding it costs the browser two re-renders while it waits for the plots. Longer runs show it.
+BUSY_DELAY_MS = 250
 PALETTE = ("#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b")
 #: The busy indicator: a ring turned by CSS inside a fixed-size HTML pane, in 8 steps a turn
 #: (a smooth turn makes a browser without GPU redraw 60 times a second, which took about a
@@ -140,6 +148,16 @@ class _Latest:
         self._on_idle()
 
 
+def _respond_at_once(widget: pn.widgets.Widget) -> None:
+    """Make ``widget`` (and the widgets it is made of) pass browser changes on without delay.
+
+    Panel has no public setting for this; ``_debounce`` is the class attribute its
+    ``Syncable`` reads (tests/explorer/test_explorer_app.py checks that it still exists).
+    """
+    for part in widget.select(pn.reactive.Syncable):
+        part._debounce = INPUT_DEBOUNCE_MS
+
+
 def _slider(name: str, value: float, spec: tuple[float, float, float]) -> pn.widgets.Widget:
     start, end, step = spec
     return pn.widgets.EditableFloatSlider(
@@ -148,13 +166,20 @@ def _slider(name: str, value: float, spec: tuple[float, float, float]) -> pn.wid
     )  # fmt: skip
 
 
-def _time_figure(title: str, y_label: str, x_range: Any = None) -> figure:
-    shared = {} if x_range is None else {"x_range": x_range}
-    fig = figure(title=title, height=210, sizing_mode="stretch_width", x_axis_label="t",
-                 y_axis_label=y_label, tools="pan,wheel_zoom,box_zoom,reset,save",
-                 **shared)  # fmt: skip
+def _keep_ranges_in_browser(fig: figure) -> figure:
+    """The browser fits the axes to the data; the server never reads the fitted ranges, so the
+    browser does not send them back (a message per axis and run, each handled by the server)."""
+    fig.x_range.syncable = False
+    fig.y_range.syncable = False
     fig.toolbar.logo = None
     return fig
+
+
+def _time_figure(title: str, y_label: str, x_range: Any = None) -> figure:
+    shared = {} if x_range is None else {"x_range": x_range}
+    return _keep_ranges_in_browser(
+        figure(title=title, height=210, sizing_mode="stretch_width", x_axis_label="t",
+               y_axis_label=y_label, tools="pan,wheel_zoom,box_zoom,reset,save", **shared))
 
 
 def _split_coefficients(text: str) -> list[str]:
@@ -186,7 +211,7 @@ class Explorer(pn.viewable.Viewer):
         self.trajectory: Trajectory | None = None
         self.summary = None
         self.error = ""
-        self._extra: tuple[str, ...] = ()
+        self._extra: tuple[tuple[str, str, tuple[str, ...]], ...] = ()
         self._shown: float | None = None  # the time at which the vehicle is drawn
         self._first = True
         self._summary_due = False
@@ -256,6 +281,7 @@ class Explorer(pn.viewable.Viewer):
                    *self.fourier_widgets.values(), *self.initial_widgets.values(),
                    self.t_end, self.engine, self.samples]
         for widget in watched:
+            _respond_at_once(widget)
             widget.param.watch(self._request, "value")
         self.kind.param.watch(self._on_kind, "value")
         self.preset_select.param.watch(self._on_preset, "value")
@@ -271,7 +297,7 @@ class Explorer(pn.viewable.Viewer):
         path = figure(title="path of the hinge P", height=420, sizing_mode="stretch_width",
                       match_aspect=True, x_axis_label="x", y_axis_label="y",
                       tools="pan,wheel_zoom,box_zoom,reset,save")  # fmt: skip
-        path.toolbar.logo = None
+        _keep_ranges_in_browser(path)
         path.line("x", "y", source=self.source, color=PALETTE[0], line_width=1.5)
         path.multi_line("xs", "ys", source=self.vehicle, color="black", line_width=3)
         path.scatter("x", "y", source=self.marker, size=7, color=PALETTE[1])
@@ -288,16 +314,17 @@ class Explorer(pn.viewable.Viewer):
             ("lambda", _time_figure("lambda1(t), lambda2(t): constraint reactions", "lambda",
                                     shared), ("lambda1", "lambda2")),
         ):
-            for i, column in enumerate(columns):
-                legend = {"legend_label": column} if len(columns) > 1 else {}
-                fig.line("t", column, source=self.source, color=PALETTE[i], line_width=1.5,
-                         **legend)
-            if len(columns) > 1:
-                fig.legend.location = "top_left"
-            self._add_span(fig)
+            self._draw_lines(fig, columns)
             self.time_figures[key] = fig
         self._shared_range = shared
-        self.extra_box = pn.Column(sizing_mode="stretch_width")
+        # The time plots in tabs: the browser draws only the figures of the tab shown, and
+        # each drawn figure costs it about 10 ms per update (benchmarks/bench_explorer.py).
+        # (Tab titles as (title, object) pairs: a named Column would name its Bokeh model,
+        # and "hinge" is the name of the marker's data source.)
+        motion = pn.Column(*[pn.pane.Bokeh(f, sizing_mode="stretch_width")
+                             for f in self.time_figures.values()], sizing_mode="stretch_width")
+        self.tabs = pn.Tabs(("motion", motion), dynamic=True, sizing_mode="stretch_width",
+                            css_classes=["rr-tabs"])
 
         # Short values in the table; sentences (e.g. motion_basis) below it, where they wrap.
         self.summary_view = CDSView(filter=IndexFilter(indices=[]))
@@ -308,6 +335,16 @@ class Explorer(pn.viewable.Viewer):
                                       name="summary-table")  # fmt: skip
         self.summary_table = pn.pane.Bokeh(self.summary_grid)
         self.summary_notes = pn.pane.Markdown("", width=470)
+
+    def _draw_lines(self, fig: figure, columns: tuple[str, ...]) -> None:
+        """Lines of ``columns`` against t from the trajectory source, and the time marker."""
+        for i, column in enumerate(columns):
+            legend = {"legend_label": column} if len(columns) > 1 else {}
+            fig.line("t", column, source=self.source, color=PALETTE[i % len(PALETTE)],
+                     line_width=1.5, **legend)
+        if len(columns) > 1:
+            fig.legend.location = "top_left"
+        self._add_span(fig)
 
     def _add_span(self, fig: figure) -> None:
         name = "time-marker" if not self.spans else None  # one named: tests read it
@@ -333,8 +370,7 @@ class Explorer(pn.viewable.Viewer):
             self.error_pane,
             pn.Row(self.player, self.time_label),
             pn.pane.Bokeh(self.path_figure, sizing_mode="stretch_width"),
-            *[pn.pane.Bokeh(f, sizing_mode="stretch_width") for f in self.time_figures.values()],
-            self.extra_box,
+            self.tabs,
             sizing_mode="stretch_width",
         )
         side = pn.Column(pn.pane.Markdown("### analyze"), self.summary_table,
@@ -379,9 +415,18 @@ class Explorer(pn.viewable.Viewer):
     def _request(self, *events: Any) -> None:
         if self._loading:
             return
-        self.spinner.busy = True
-        self.status.object = "computing ..."
         self._runs.submit(self.inputs())
+        self._schedule(partial(self._show_busy, self._runs), delay_ms=BUSY_DELAY_MS)
+
+    def _working(self) -> bool:
+        return self._runs.busy or self._summaries.busy or self._summary_due
+
+    def _show_busy(self, work: _Latest) -> None:
+        """Show the busy indicator if ``work``, asked for :data:`BUSY_DELAY_MS` ago, goes on."""
+        if work.busy and not self.spinner.busy:
+            self.spinner.busy = True
+            if work is self._runs:  # the plots wait (a summary alone leaves them current)
+                self.status.object = "computing ..."
 
     def _on_preset(self, event: Any) -> None:
         self.load_preset(event.new)
@@ -442,13 +487,16 @@ class Explorer(pn.viewable.Viewer):
         self._draw_time(event.new)
 
     # ------------------------------------------------------------------ background work
-    def _schedule(self, callback: Callable[[], None]) -> None:
-        """Run ``callback`` on the document's event loop (with its lock) when served."""
+    def _schedule(self, callback: Callable[[], None], delay_ms: int = 0) -> None:
+        """Run ``callback`` on the document's event loop (with its lock) when served, after
+        ``delay_ms``; at once in a notebook."""
         doc = self._doc
-        if doc is not None and doc.session_context is not None:
-            doc.add_next_tick_callback(callback)
-        else:
+        if doc is None or doc.session_context is None:
             callback()
+        elif delay_ms > 0:
+            doc.add_timeout_callback(callback, delay_ms)
+        else:
+            doc.add_next_tick_callback(callback)
 
     def _compute_run(self, inputs: pb.Inputs) -> None:
         started = time.perf_counter()
@@ -476,6 +524,7 @@ class Explorer(pn.viewable.Viewer):
     def _start_summary(self, problem: Preset) -> None:
         self._summaries.submit(problem)
         self._summary_due = False
+        self._schedule(partial(self._show_busy, self._summaries), delay_ms=BUSY_DELAY_MS)
 
     def _compute_summary(self, problem: Preset) -> None:
         try:
@@ -486,7 +535,7 @@ class Explorer(pn.viewable.Viewer):
         self._schedule(partial(self._apply_summary, problem, result))
 
     def _idle(self) -> None:
-        if not (self._runs.busy or self._summaries.busy or self._summary_due):
+        if not self._working():
             self.spinner.busy = False
 
     # --------------------------------------------------------------------- drawing
@@ -540,19 +589,22 @@ class Explorer(pn.viewable.Viewer):
             f"**{k}**: {v}" for i, (k, v) in enumerate(rows) if i not in short)
 
     def _update_extra(self, traj: Trajectory) -> None:
-        extra = pb.extra_columns(traj)
-        if extra == self._extra:
+        """Tabs for the columns beyond the base ones (pb.extra_figures), rebuilt only when the
+        set of columns changes."""
+        figures = pb.extra_figures(traj)
+        if figures == self._extra:
             return
-        self._extra = extra
+        self._extra = figures
         del self.spans[len(self.time_figures):]
-        panes = []
-        for i, column in enumerate(extra):
-            fig = _time_figure(f"{column}(t)", column, self._shared_range)
-            fig.line("t", column, source=self.source, color=PALETTE[i % len(PALETTE)],
-                     line_width=1.5)
-            self._add_span(fig)
-            panes.append(pn.pane.Bokeh(fig, sizing_mode="stretch_width"))
-        self.extra_box.objects = panes
+        tabs: dict[str, list[pn.pane.Bokeh]] = {}
+        for tab, title, columns in figures:
+            fig = _time_figure(title, columns[0] if len(columns) == 1 else "", self._shared_range)
+            self._draw_lines(fig, columns)
+            tabs.setdefault(tab, []).append(pn.pane.Bokeh(fig, sizing_mode="stretch_width"))
+        active = self.tabs.active
+        self.tabs[:] = [("motion", self.tabs.objects[0]), *[
+            (tab, pn.Column(*panes, sizing_mode="stretch_width")) for tab, panes in tabs.items()]]
+        self.tabs.active = active if active < len(self.tabs.objects) else 0
 
     def _draw_time(self, index: int) -> None:
         traj = self.trajectory
@@ -585,7 +637,7 @@ class Explorer(pn.viewable.Viewer):
     def wait(self, timeout: float = 30.0) -> None:
         """Block until the background work is done (for scripts and notebooks)."""
         deadline = time.monotonic() + timeout
-        while self._runs.busy or self._summaries.busy or self._summary_due:
+        while self._working():
             if time.monotonic() > deadline:
                 raise TimeoutError(f"the explorer is still computing after {timeout:g} s")
             time.sleep(0.01)

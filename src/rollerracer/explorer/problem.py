@@ -24,7 +24,7 @@ from ..geometry import points
 from ..io import INITIAL_KEYS, PARAM_KEYS, dumps_config
 from ..presets import Preset, preset
 from ..simulation import simulate
-from ..trajectory import Trajectory
+from ..trajectory import WHEEL_COLUMNS, Trajectory
 
 __all__ = [
     "ENGINES",
@@ -39,6 +39,8 @@ __all__ = [
     "summary_rows",
     "ECHO_KEYS",
     "extra_columns",
+    "EXTRA_FIGURES",
+    "extra_figures",
     "plotted_columns",
     "vehicle_lines",
     "config_text",
@@ -153,6 +155,32 @@ def summary_rows(result: AnalysisResult) -> list[tuple[str, str]]:
 def extra_columns(traj: Trajectory) -> tuple[str, ...]:
     """The columns of ``traj`` beyond :data:`BASE_COLUMNS` (wheel angles, torque, modes ...)."""
     return tuple(c for c in traj.columns if c not in BASE_COLUMNS)
+
+
+#: How the optional columns are drawn: (tab, figure title, columns of the figure). The page
+#: shows one tab at a time, and the browser draws only the figures of the tab shown.
+EXTRA_FIGURES: tuple[tuple[str, str, tuple[str, ...]], ...] = (
+    ("hinge", "tau(t): hinge torque", ("torque",)),
+    ("hinge", "P(t) = tau dphi/dt: power of the hinge torque", ("power",)),
+    ("hinge", "energy since t = 0: work W of the hinge, dissipated D; kinetic energy T",
+     ("work", "dissipated", "kinetic_energy")),
+    ("wheels", "wheel rotation angles", WHEEL_COLUMNS),
+)
+
+
+def extra_figures(traj: Trajectory) -> tuple[tuple[str, str, tuple[str, ...]], ...]:
+    """The figures of the columns of ``traj`` beyond :data:`BASE_COLUMNS`, as (tab, title,
+    columns): those of :data:`EXTRA_FIGURES` that the run has, then one figure in the tab
+    "more" for each other column (skidding modes, ...)."""
+    present = extra_columns(traj)
+    figures = []
+    for tab, title, columns in EXTRA_FIGURES:
+        shown = tuple(c for c in columns if c in present)
+        if shown:
+            figures.append((tab, title, shown))
+    known = {c for _, _, columns in EXTRA_FIGURES for c in columns}
+    figures += [("more", f"{c}(t)", (c,)) for c in present if c not in known]
+    return tuple(figures)
 
 
 def plotted_columns(traj: Trajectory) -> dict[str, np.ndarray]:
