@@ -16,14 +16,17 @@ therefore covers the widget event to the server, the background run (``rr.simula
 transfer of every column and the redraw of the figures shown; the ``analyze`` summary follows
 separately and is not included.
 
-For comparison the same run alone (``rr.simulate`` in this process, same parameters) is
-timed with ``time.perf_counter``, once bare and once with the columns the page plots (the
-deferred energy columns, a second integration, included): the difference between the latter
-and the latency is the page's own overhead.
+Two unmeasured presses warm the page up first (the browser compiles its drawing code on the
+first updates). For comparison the same run alone (``rr.simulate`` in this process, same
+parameters) is timed with ``time.perf_counter``, once bare (what the page computes with its
+first tab, "motion", shown) and once with the deferred energy columns the "hinge" tab plots
+(a second integration, computed only while that tab is shown).
 
 On a shared machine the wall times follow the load; the CPU time per press of the server
-process and of the browser's processes (read from /proc, Linux only; the 0.3 s pause after
-each press included) is what the page itself costs, whatever the load.
+process and of the browser's processes (read from /proc, Linux only; the pause after each
+press, in which the summary is computed, included) is what the page itself costs, whatever the
+load. "run in the server" is the time the page's status line reports for the run (problem,
+``rr.simulate`` and plotted columns in the explorer's worker thread).
 """
 
 from __future__ import annotations
@@ -53,6 +56,8 @@ ARGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-f
         "--disable-background-networking", "--disable-component-update", "--disable-sync"]
 CASES = [("fig3", 50.0), ("fig9", 100.0), ("fig5", 200.0), ("fig10b", 200.0)]
 ENGINES = ["periodic", "ode"]
+#: seconds between presses: the summary of a run (analyze, 0.1-0.3 s) is done before the next
+PAUSE = 0.6
 
 # Installed once: the moment the plotted `trajectory` source gets new data, and the second
 # animation frame after it. The figures' own handlers of that change run first and ask for
@@ -117,11 +122,19 @@ def start_server():
             return proc, match.group(1)
 
 
-def measure(page, reps: int, server: int) -> tuple[list[float], list[float], float, float]:
-    """Latencies (data in page, painted) of ``reps`` presses, and the CPU seconds per press
-    of the server process and of the browser."""
+def server_run_ms(page) -> float:
+    """The run's time in the server as the page's status line gives it ("computed in N ms":
+    the problem, rr.simulate and the plotted columns, in the explorer's worker thread)."""
+    status = page.locator(".rr-status").first.evaluate(
+        "el => (el.shadowRoot ? el.shadowRoot.textContent : el.textContent)")
+    return float(re.search(r"computed in (\d+) ms", status).group(1))
+
+
+def measure(page, reps: int, server: int):
+    """Latencies (data in page, painted) of ``reps`` presses, the run's time in the server,
+    and the CPU seconds per press of the server process and of the browser."""
     handle = page.locator(".rr-alpha .noUi-handle")
-    data, painted = [], []
+    data, painted, runs = [], [], []
     server_cpu, browser_cpu = cpu_seconds(server), browser_cpu_seconds()
     for i in range(reps):
         page.evaluate(ARM)
@@ -131,9 +144,22 @@ def measure(page, reps: int, server: int) -> tuple[list[float], list[float], flo
         key, changed, shown = page.evaluate(TIMES)
         data.append(changed - key)
         painted.append(shown - key)
-        time.sleep(0.3)  # let the summary of this run finish before the next press
-    return (data, painted, (cpu_seconds(server) - server_cpu) / reps,
+        runs.append(server_run_ms(page))
+        time.sleep(PAUSE)
+    return (data, painted, runs, (cpu_seconds(server) - server_cpu) / reps,
             (browser_cpu_seconds() - browser_cpu) / reps)
+
+
+def warm_up(page, presses: int = 2) -> None:
+    """Unmeasured presses after the page loads: the browser compiles the drawing code on
+    the first updates (the first press took up to 0.9 s where the next took 0.2 s)."""
+    handle = page.locator(".rr-alpha .noUi-handle")
+    for i in range(presses):
+        page.evaluate(ARM)
+        handle.focus()
+        handle.press("ArrowRight" if i % 2 == 0 else "ArrowLeft")
+        page.wait_for_function(PAINTED, polling=50, timeout=60_000)
+        time.sleep(PAUSE)
 
 
 def settle(page, action) -> None:
@@ -145,7 +171,8 @@ def settle(page, action) -> None:
 
 
 def alone(name: str, t_end: float, engine: str, reps: int) -> tuple[float, float]:
-    """Median seconds of the bare run, and of the run with every column the page plots."""
+    """Median seconds of the bare run, and of the run with the energy columns the hinge tab
+    plots (a second integration the page computes only while that tab is shown)."""
     problem = rr.preset(name).with_overrides({"t_end": t_end})
     bare, plotted = [], []
     for _ in range(reps):
@@ -181,6 +208,7 @@ def main() -> None:
                                    ".data.t.length > 0", timeout=120_000)
             page.evaluate(HOOK)
             time.sleep(1.0)
+            warm_up(page)
             for engine in args.engines:
                 page.locator(".rr-engine select").select_option(engine)
                 time.sleep(1.5)
@@ -194,9 +222,11 @@ def main() -> None:
                             box.fill(f"{t_end:g}")
                             box.press("Enter")
                         settle(page, set_t_end)
-                    data, painted, server_cpu, browser_cpu = measure(page, args.reps, proc.pid)
+                    data, painted, runs, server_cpu, browser_cpu = measure(
+                        page, args.reps, proc.pid)
                     rows.append((name, t_end, engine, statistics.median(data), max(data),
                                  statistics.median(painted), max(painted),
+                                 statistics.median(runs),
                                  *alone(name, t_end, engine, args.reps),
                                  server_cpu, browser_cpu))
             context.close()
@@ -208,13 +238,15 @@ def main() -> None:
           f"Python {platform.python_version()}; load average {load_start:.1f} at the start, "
           f"{load:.1f} at the end; {args.reps} presses per row\n")
     print("| preset | t_end | engine | data in page, median ms | max ms | painted, median ms "
-          "| max ms | rr.simulate alone, median ms | with the plotted columns, median ms "
-          "| server CPU per press, ms | browser CPU per press, ms |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|")
-    for name, t_end, engine, dmed, dmax, pmed, pmax, bare, plotted, scpu, bcpu in rows:
+          "| max ms | run in the server, median ms | rr.simulate alone, median ms "
+          "| with the hinge tab's energy columns, median ms | server CPU per press, ms "
+          "| browser CPU per press, ms |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|")
+    for (name, t_end, engine, dmed, dmax, pmed, pmax, run, bare, plotted, scpu,
+         bcpu) in rows:
         print(f"| {name} | {t_end:g} | {engine} | {dmed:.0f} | {dmax:.0f} | {pmed:.0f} "
-              f"| {pmax:.0f} | {bare * 1e3:.0f} | {plotted * 1e3:.0f} | {scpu * 1e3:.0f} "
-              f"| {bcpu * 1e3:.0f} |")
+              f"| {pmax:.0f} | {run:.0f} | {bare * 1e3:.0f} | {plotted * 1e3:.0f} "
+              f"| {scpu * 1e3:.0f} | {bcpu * 1e3:.0f} |")
 
 
 if __name__ == "__main__":

@@ -185,7 +185,14 @@ def test_optional_columns_get_their_own_plots():
     lines = {title: sorted(r.glyph.y for r in fig.renderers) for title, fig in hinge.items()}
     assert sorted(lines.values()) == [["dissipated", "kinetic_energy", "work"], ["power"],
                                       ["torque"]]
-    assert all(r.data_source is e.source for fig in hinge.values() for r in fig.renderers)
+    # the hinge tab's own source: empty until the tab is opened, then this run's columns
+    (hinge_source,) = {r.data_source for fig in hinge.values() for r in fig.renderers}
+    assert hinge_source.name == "trajectory-hinge" and len(hinge_source.data["t"]) == 0
+    assert set(e.source.data) == set(pb.BASE_COLUMNS)
+    e.tabs.active = 1
+    for column in ("t", "torque", "power", "work", "dissipated", "kinetic_energy"):
+        np.testing.assert_array_equal(hinge_source.data[column], e.trajectory[column])
+    e.tabs.active = 0
     base = len(e.spans)
     physical = rr.PhysicalParams(m1=1.0, m2=2.0, a1=0.5, a2=0.2, c1=2.0, c2=1.0, I1=0.3,
                                  I2=0.4, b1=0.5, b2=0.5, h1=0.2, h2=0.2)
@@ -201,7 +208,9 @@ def test_optional_columns_get_their_own_plots():
     (wheel_pane,) = e.tabs.objects[2].objects
     assert sorted(r.glyph.y for r in wheel_pane.object.renderers) == list(wheels)
     assert len(e.spans) == base + 1
-    assert set(e.source.data) == set(traj.columns)
+    assert set(e.source.data) == set(pb.BASE_COLUMNS)
+    e.tabs.active = 2
+    assert set(wheel_pane.object.renderers[0].data_source.data) == {"t", *wheels}
 
 
 def test_the_page_shows_the_models_the_explorer_updates():
@@ -217,6 +226,7 @@ def test_the_page_shows_the_models_the_explorer_updates():
     shown = len(e.summary_view.filter.indices)
     assert 0 < shown < len(e.summary_source.data["key"]) and table.height == 26 * (shown + 1) + 4
     sources = {s.name: s for s in root.select({"type": ColumnDataSource}) if s.name}
+    assert "trajectory-hinge" not in sources  # a dynamic tab: drawn when it is opened
     assert sources["trajectory"] is e.source and sources["summary"] is e.summary_source
     assert e.path_figure in set(root.select({"type": type(e.path_figure)}))
 

@@ -12,6 +12,7 @@ import math
 import os
 import subprocess
 import sys
+import time
 
 import numpy as np
 import pytest
@@ -22,7 +23,7 @@ pytest.importorskip("playwright")
 import rollerracer as rr  # noqa: E402
 from rollerracer.analysis.summary import analyze  # noqa: E402
 from rollerracer.explorer.app import LONG_TEXT  # noqa: E402
-from rollerracer.explorer.problem import ECHO_KEYS  # noqa: E402
+from rollerracer.explorer.problem import BASE_COLUMNS, ECHO_KEYS, extra_figures  # noqa: E402
 from rollerracer.io import load_config  # noqa: E402
 from rollerracer.trajectory import load_csv  # noqa: E402
 
@@ -55,10 +56,14 @@ def library_run(problem) -> rr.Trajectory:
                        samples=SAMPLES, **problem.initial)
 
 
-def assert_plotted(data: dict, traj) -> None:
-    """The plotted columns are the library's trajectory (float64 sent in binary: exact)."""
-    assert set(data) == set(traj.columns)
-    for column in traj.columns:
+def assert_plotted(data: dict, traj, tab: str = "motion") -> None:
+    """The columns plotted in ``tab`` (the base columns for the path and the motion tab, t
+    and the tab's own columns for another) are the library's trajectory (float64 sent in
+    binary: exact)."""
+    expected = ({"t", *(c for shown, _, cs in extra_figures(traj) if shown == tab for c in cs)}
+                if tab != "motion" else set(BASE_COLUMNS))
+    assert set(data) == expected
+    for column in expected:
         np.testing.assert_array_equal(np.asarray(data[column]), getattr(traj, column),
                                       err_msg=column)
 
@@ -74,6 +79,16 @@ def assert_summary(rows: dict, problem) -> None:
     for key, value in expected.items():
         if isinstance(value, float):
             assert math.isclose(float(shown[key]), value, rel_tol=1e-9, abs_tol=1e-300), key
+
+
+def assert_table_shows(page, summary: dict, timeout: float = 10.0) -> None:
+    """The table on screen shows the summary's short rows (sentences go below it)."""
+    expected = {k: v for k, v in zip(summary["key"], summary["value"], strict=True)
+                if len(v) <= LONG_TEXT}
+    deadline = time.monotonic() + timeout
+    while (shown := dict(table_rows(page))) != expected and time.monotonic() < deadline:
+        time.sleep(0.1)  # the grid redraws its rows on the frame after the data arrive
+    assert shown == expected
 
 
 def download(page, label: str, path):
@@ -97,11 +112,7 @@ def test_slider_play_and_numbers(tmp_path):
         assert_plotted(first, library_run(fig3))
         first_summary = source(page, "summary")
         assert_summary(first_summary, fig3)
-        # The table on screen shows the summary's short rows (sentences go below it).
-        summary = dict(zip(first_summary["key"], first_summary["value"], strict=True))
-        shown = table_rows(page)
-        assert shown and {k: v for k, v in shown} == {
-            k: v for k, v in summary.items() if len(v) <= LONG_TEXT}
+        assert_table_shows(page, first_summary)
         page.screenshot(path=tmp_path / "explorer-fig3.png", full_page=True)
 
         # The vehicle at the last sample: platforms of lengths c1, c2 from the hinge P.
@@ -208,7 +219,7 @@ def test_downloads_round_trip_through_simulate(tmp_path):
 def test_busy_ring_for_a_long_run_and_the_hinge_tab(tmp_path):
     """A run slower than the busy delay turns the busy ring on until its plots and summary
     are on the page; the "hinge" tab, drawn when opened, plots the energy columns of the
-    run on the page (the library's, like every plotted column)."""
+    run on the page (the library's, like every plotted column), also after a new run."""
     with explorer_server("--preset", "fig3") as (proc, url), chromium(tmp_path / "p") as page:
         open_page(page, url)
         before = source(page, "trajectory")
@@ -219,14 +230,31 @@ def test_busy_ring_for_a_long_run_and_the_hinge_tab(tmp_path):
         data = wait_for_new_run(page, before)
         page.locator(".rr-spin").wait_for(state="detached", timeout=120_000)
         problem = rr.preset("fig3").with_overrides({"t_end": 500.0})
+        # as many short rows as fig3's to t_end 50: the grid must redraw them all the same
+        summary = source(page, "summary")
+        assert_summary(summary, problem)
+        assert_table_shows(page, summary)
         expected = rr.simulate(problem.params, problem.control, problem.t_end, engine="ode",
                                samples=SAMPLES, **problem.initial)
         assert_plotted(data, expected)
 
-        titles = """() => Bokeh.documents[0].all_models.size && [...Bokeh.documents[0]
-            .all_models].filter(m => m.type === 'Title').map(m => m.text)"""
-        assert "tau(t): hinge torque" not in page.evaluate(titles)  # not drawn until opened
+        # The hinge tab is drawn, and gets its columns, when it is opened; a later run
+        # empties them until the tab is opened again (never an older run's numbers).
+        hinge = """() => { const m = Bokeh.documents[0].get_model_by_name('trajectory-hinge');
+                           return m !== null && m.data.t.length > 0; }"""
+        assert not page.evaluate(hinge)
         page.locator(".bk-tab", has_text="hinge").click()
-        page.wait_for_function(f"() => ({titles})().includes('tau(t): hinge torque')")
-        assert proc.poll() is None
+        page.wait_for_function(hinge)
+        assert_plotted(source(page, "trajectory-hinge"), expected, "hinge")
         page.screenshot(path=tmp_path / "explorer-hinge.png", full_page=True)
+        page.locator(".bk-tab", has_text="motion").click()
+        type_value(page, "k1", "0.05")
+        data = wait_for_new_run(page, data)
+        page.locator(".bk-tab", has_text="hinge").click()
+        page.wait_for_function(hinge)
+        problem = problem.with_overrides({"k1": 0.05})
+        expected = rr.simulate(problem.params, problem.control, problem.t_end, engine="ode",
+                               samples=SAMPLES, **problem.initial)
+        assert_plotted(data, expected)
+        assert_plotted(source(page, "trajectory-hinge"), expected, "hinge")
+        assert proc.poll() is None

@@ -98,14 +98,14 @@ class _Spinner(pn.pane.HTML):
 @dataclass(frozen=True)
 class _Run:
     """A finished run: the inputs it came from, the problem, the trajectory, how long it took,
-    and the plotted columns (computed in the worker: the deferred energy columns are a second
-    integration that must not block the page's event loop; None: computed when drawn)."""
+    and the plotted columns by tab (computed in the worker: the deferred energy columns are a
+    second integration that must not block the page's event loop; None: computed when drawn)."""
 
     inputs: pb.Inputs
     problem: Preset
     traj: Trajectory
     seconds: float
-    data: dict[str, np.ndarray] | None = None
+    data: dict[str, dict[str, np.ndarray]] | None = None
 
 
 class _Latest:
@@ -325,6 +325,10 @@ class Explorer(pn.viewable.Viewer):
                              for f in self.time_figures.values()], sizing_mode="stretch_width")
         self.tabs = pn.Tabs(("motion", motion), dynamic=True, sizing_mode="stretch_width",
                             css_classes=["rr-tabs"])
+        self._tab_names = ["motion"]
+        self._tab_sources: dict[str, ColumnDataSource] = {}
+        self._filled: set[str] = set()  # tabs whose sources hold the run on the page
+        self.tabs.param.watch(self._on_tab, "active")
 
         # Short values in the table; sentences (e.g. motion_basis) below it, where they wrap.
         self.summary_view = CDSView(filter=IndexFilter(indices=[]))
@@ -336,11 +340,13 @@ class Explorer(pn.viewable.Viewer):
         self.summary_table = pn.pane.Bokeh(self.summary_grid)
         self.summary_notes = pn.pane.Markdown("", width=470)
 
-    def _draw_lines(self, fig: figure, columns: tuple[str, ...]) -> None:
-        """Lines of ``columns`` against t from the trajectory source, and the time marker."""
+    def _draw_lines(self, fig: figure, columns: tuple[str, ...],
+                    source: ColumnDataSource | None = None) -> None:
+        """Lines of ``columns`` against t from ``source`` (the trajectory source if None),
+        and the time marker."""
         for i, column in enumerate(columns):
             legend = {"legend_label": column} if len(columns) > 1 else {}
-            fig.line("t", column, source=self.source, color=PALETTE[i % len(PALETTE)],
+            fig.line("t", column, source=source or self.source, color=PALETTE[i % len(PALETTE)],
                      line_width=1.5, **legend)
         if len(columns) > 1:
             fig.legend.location = "top_left"
@@ -503,7 +509,7 @@ class Explorer(pn.viewable.Viewer):
         try:
             problem = pb.build_problem(inputs)
             traj = pb.run(problem, engine=inputs.engine, samples=inputs.samples)
-            data = pb.plotted_columns(traj)
+            data = {tab: pb.plotted_columns(traj, tab) for tab in {"motion", self._shown_tab}}
         except RollerRacerError as exc:
             self._schedule(partial(self._apply_error, str(exc)))
             return
@@ -550,8 +556,19 @@ class Explorer(pn.viewable.Viewer):
         self.problem, self.trajectory, self.error = run.problem, traj, ""
         self.error_pane.visible = False
         self.error_pane.object = ""
-        self.source.data = run.data if run.data is not None else pb.plotted_columns(traj)
+        data = run.data or {"motion": pb.plotted_columns(traj, "motion")}
+        self.source.data = data["motion"]
         self._update_extra(traj)
+        # The other tabs' sources get this run's columns if they came with it, else none
+        # (filled when the tab is opened: see _fill_shown_tab); never an older run's.
+        self._filled = {"motion"}
+        for tab, tab_source in self._tab_sources.items():
+            if tab in data:
+                tab_source.data = data[tab]
+                self._filled.add(tab)
+            elif len(tab_source.data["t"]):
+                tab_source.data = {c: [] for c in tab_source.data}
+        self._fill_shown_tab()
         n = len(traj)
         player = self.player
         if player.value >= player.end or self._shown is None:  # follow the end of the run
@@ -579,10 +596,14 @@ class Explorer(pn.viewable.Viewer):
         else:
             self.summary = result
             rows = pb.summary_rows(result)
-        self.summary_source.data = {"key": [k for k, _ in rows], "value": [v for _, v in rows]}
         short = [i for i, (_, v) in enumerate(rows) if len(v) <= LONG_TEXT]
-        # The filter's indices change in place: a new filter model would make Bokeh walk
-        # the whole document again (hundreds of milliseconds on the event loop).
+        # The table redraws its rows when the indices of its filter change, not when only
+        # the data do (Bokeh 3.9: a new summary with as many short rows as the last one stayed
+        # on screen with the old values), so the filter is emptied first, in a message of its
+        # own. The indices change in place: a new filter model would make Bokeh walk the
+        # whole document again (hundreds of milliseconds on the event loop).
+        self.summary_view.filter.indices = []
+        self.summary_source.data = {"key": [k for k, _ in rows], "value": [v for _, v in rows]}
         self.summary_view.filter.indices = short
         self.summary_grid.height = 26 * (len(short) + 1) + 4
         self.summary_notes.object = "\n\n".join(
@@ -596,15 +617,41 @@ class Explorer(pn.viewable.Viewer):
             return
         self._extra = figures
         del self.spans[len(self.time_figures):]
+        self._tab_sources: dict[str, ColumnDataSource] = {}
         tabs: dict[str, list[pn.pane.Bokeh]] = {}
         for tab, title, columns in figures:
             fig = _time_figure(title, columns[0] if len(columns) == 1 else "", self._shared_range)
-            self._draw_lines(fig, columns)
+            if tab not in self._tab_sources:  # the tab's own source: see _fill_shown_tab
+                self._tab_sources[tab] = ColumnDataSource(name=f"trajectory-{tab}", data={
+                    c: [] for c in ("t", *(c for t, _, cs in figures if t == tab for c in cs))})
+            self._draw_lines(fig, columns, self._tab_sources[tab])
             tabs.setdefault(tab, []).append(pn.pane.Bokeh(fig, sizing_mode="stretch_width"))
         active = self.tabs.active
+        self._tab_names = ["motion", *tabs]
         self.tabs[:] = [("motion", self.tabs.objects[0]), *[
             (tab, pn.Column(*panes, sizing_mode="stretch_width")) for tab, panes in tabs.items()]]
         self.tabs.active = active if active < len(self.tabs.objects) else 0
+
+    @property
+    def _shown_tab(self) -> str:
+        return self._tab_names[min(self.tabs.active, len(self._tab_names) - 1)]
+
+    def _on_tab(self, event: Any) -> None:
+        self._fill_shown_tab()
+
+    def _fill_shown_tab(self) -> None:
+        """Give the tab shown the columns of the run on the page if its source lacks them.
+
+        A run comes with the columns of the tab shown then; each other tab has a source of its
+        own, emptied, and filled when the tab is opened: the hinge tab's energy columns are a
+        second integration that most changes never need, and the browser draws a tab's figures
+        only while it is shown (``dynamic`` tabs).
+        """
+        tab, traj = self._shown_tab, self.trajectory
+        if traj is None or tab in self._filled:
+            return
+        self._tab_sources[tab].data = pb.plotted_columns(traj, tab)
+        self._filled.add(tab)
 
     def _draw_time(self, index: int) -> None:
         traj = self.trajectory

@@ -183,9 +183,20 @@ def extra_figures(traj: Trajectory) -> tuple[tuple[str, str, tuple[str, ...]], .
     return tuple(figures)
 
 
-def plotted_columns(traj: Trajectory) -> dict[str, np.ndarray]:
-    """Every column of ``traj`` by name, as the page plots it (deferred columns computed)."""
-    return {c: np.asarray(traj[c]) for c in traj.columns}
+def plotted_columns(traj: Trajectory, tab: str | None = None) -> dict[str, np.ndarray]:
+    """The columns of ``traj`` by name that the page plots in the tab ``tab``: the base
+    columns for "motion" (the path and the motion tab), t and the columns of the tab's
+    figures (:func:`extra_figures`) for another tab, every column if ``tab`` is None.
+    Deferred columns (the energy columns, a second integration) are computed only when
+    asked for."""
+    if tab is None:
+        wanted = set(traj.columns)
+    elif tab == "motion":
+        wanted = set(BASE_COLUMNS)
+    else:
+        wanted = {"t"}.union(
+            *(columns for shown, _, columns in extra_figures(traj) if shown == tab))
+    return {c: np.asarray(traj[c]) for c in traj.columns if c in wanted}
 
 
 def vehicle_lines(traj: Trajectory, index: int) -> dict[str, list[list[float]]]:
