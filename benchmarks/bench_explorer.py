@@ -190,6 +190,9 @@ def main() -> None:
     parser.add_argument("--reps", type=int, default=7, help="presses per row (default 7)")
     parser.add_argument("--engines", nargs="+", default=ENGINES, choices=ENGINES,
                         help="engines to measure (default: %(default)s)")
+    parser.add_argument("--tab", default="motion", choices=["motion", "hinge"],
+                        help="the tab of time plots shown while measuring (default: motion; "
+                             "hinge adds its energy columns to every run)")
     args = parser.parse_args()
     from playwright.sync_api import sync_playwright
 
@@ -208,6 +211,9 @@ def main() -> None:
                                    ".data.t.length > 0", timeout=120_000)
             page.evaluate(HOOK)
             time.sleep(1.0)
+            if args.tab != "motion":
+                page.locator(".bk-tab", has_text=args.tab).click()
+                time.sleep(1.0)
             warm_up(page)
             for engine in args.engines:
                 page.locator(".rr-engine select").select_option(engine)
@@ -236,7 +242,7 @@ def main() -> None:
     load = os.getloadavg()[0]
     print(f"Machine: {platform.processor() or platform.machine()}, {os.cpu_count()} cores, "
           f"Python {platform.python_version()}; load average {load_start:.1f} at the start, "
-          f"{load:.1f} at the end; {args.reps} presses per row\n")
+          f"{load:.1f} at the end; {args.reps} presses per row; tab {args.tab} shown\n")
     print("| preset | t_end | engine | data in page, median ms | max ms | painted, median ms "
           "| max ms | run in the server, median ms | rr.simulate alone, median ms "
           "| with the hinge tab's energy columns, median ms | server CPU per press, ms "

@@ -7,9 +7,11 @@ dragged slider never queues stale runs and the page stays responsive. Results ar
 to the Bokeh document on its own event loop. A value the library refuses shows the library's
 one-line message and keeps the last good result on the page.
 
-The plotted data live in Bokeh ``ColumnDataSource`` s named ``trajectory`` (every column of the
-run), ``vehicle`` (the segments drawn at the chosen time) and ``summary`` (key, value rows), so
-a browser test can read exactly what is drawn.
+The plotted data live in Bokeh ``ColumnDataSource`` s named ``trajectory`` (the base columns of
+the run: the path and the "motion" tab), ``trajectory-hinge`` and the like (t and the columns of
+another tab, filled while that tab is shown), ``vehicle`` (the segments drawn at the chosen
+time), ``hinge`` (the marker at P) and ``summary`` (key, value rows), so a browser test can read
+exactly what is drawn.
 """
 
 from __future__ import annotations
