@@ -199,3 +199,14 @@ def test_no_mu_suffices_for_ever_without_friction():
     report = slip_report(problem.params, problem.control, 20.0, 0.5, (15.0, 15.0))
     assert report.mu_needed_attractor is None
     json.dumps(report.as_dict(), allow_nan=False)
+
+
+def test_a_horizon_beyond_the_sample_budget_is_refused_with_its_t_end():
+    """256 samples a period over fig3's T = 2 pi to t_end = 1e6 is 4.07e7 samples, past
+    simulate's 2e6: the message quotes t_end and the count, before anything is integrated."""
+    problem = preset("fig3")
+    with pytest.raises(InvalidParameterError) as info:
+        slip_onset(problem.params, problem.control, 1e6, 0.5, (1.0, 1.0))
+    message = str(info.value)
+    assert "t_end = 1e+06" in message and "4.07e+07 samples" in message
+    assert "more than simulate's 2000000" in message

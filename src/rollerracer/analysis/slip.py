@@ -350,9 +350,13 @@ def _run(params, control, t_end, v1_0, psi_0, x_0, y_0, samples, rtol, atol) -> 
             periods = 0.0
         periods = periods if math.isfinite(periods) else 0.0
         wanted = SAMPLES_PER_PERIOD * max(periods, 0.0)
-        # beyond simulate's sample budget (or infinite): simulate refuses it with its message
-        samples = (max(2001, int(math.ceil(wanted)) + 1) if wanted <= MAX_SAMPLES
-                   else MAX_SAMPLES + 1)
+        if wanted > MAX_SAMPLES:  # simulate's budget: say what the horizon asks for
+            raise InvalidParameterError(
+                f"t_end = {float(t_end):g} is {periods:.6g} periods of the control, and the "
+                f"slip scan takes {SAMPLES_PER_PERIOD} samples a period: {wanted:.3g} samples, "
+                f"more than simulate's {MAX_SAMPLES}; give a shorter t_end or fewer samples "
+                "(samples=..., rollerracer slip --samples N)")
+        samples = max(2001, int(math.ceil(wanted)) + 1)
     return simulate(
         params, control, t_end, v1_0=v1_0, psi_0=psi_0, x_0=x_0, y_0=y_0,
         rtol=rtol, atol=atol, samples=samples,
