@@ -190,6 +190,7 @@ def test_optional_columns_get_their_own_plots():
     assert hinge_source.name == "trajectory-hinge" and len(hinge_source.data["t"]) == 0
     assert set(e.source.data) == set(pb.BASE_COLUMNS)
     e.tabs.active = 1
+    e.wait()  # the tab's columns are computed in a worker thread
     for column in ("t", "torque", "power", "work", "dissipated", "kinetic_energy"):
         np.testing.assert_array_equal(hinge_source.data[column], e.trajectory[column])
     e.tabs.active = 0
@@ -210,7 +211,25 @@ def test_optional_columns_get_their_own_plots():
     assert len(e.spans) == base + 1
     assert set(e.source.data) == set(pb.BASE_COLUMNS)
     e.tabs.active = 2
+    e.wait()
     assert set(wheel_pane.object.renderers[0].data_source.data) == {"t", *wheels}
+
+
+def test_a_tab_filled_late_never_shows_an_older_run():
+    """A hidden tab's columns come from a worker thread; if they belong to a run that a newer
+    one replaced meanwhile, they are dropped, and opening the tab gives the newer run's."""
+    e = Explorer(preset="fig3")
+    old = e.trajectory
+    e.t_end.value = 20.0
+    e.wait()
+    assert e.trajectory is not old and e.trajectory.t[-1] == 20.0
+    e._apply_fill("hinge", old, pb.plotted_columns(old, "hinge"))  # a late fill of the old
+    assert len(e._tab_sources["hinge"].data["t"]) == 0
+    e.tabs.active = 1
+    e.wait()
+    for column in ("t", "torque", "work"):
+        np.testing.assert_array_equal(e._tab_sources["hinge"].data[column],
+                                      e.trajectory[column])
 
 
 def test_the_page_shows_the_models_the_explorer_updates():

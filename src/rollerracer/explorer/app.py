@@ -222,6 +222,7 @@ class Explorer(pn.viewable.Viewer):
         self._layout = self._build_layout()
         self._runs = _Latest(self._compute_run, partial(self._schedule, self._idle))
         self._summaries = _Latest(self._compute_summary, partial(self._schedule, self._idle))
+        self._fills = _Latest(self._compute_fill, partial(self._schedule, self._idle))
         # The first result is computed before the page is shown, so it never opens empty.
         started = time.perf_counter()
         traj = pb.run(first, engine=initial.engine, samples=initial.samples)
@@ -427,7 +428,7 @@ class Explorer(pn.viewable.Viewer):
         self._schedule(partial(self._show_busy, self._runs), delay_ms=BUSY_DELAY_MS)
 
     def _working(self) -> bool:
-        return self._runs.busy or self._summaries.busy or self._summary_due
+        return self._runs.busy or self._summaries.busy or self._summary_due or self._fills.busy
 
     def _show_busy(self, work: _Latest) -> None:
         """Show the busy indicator if ``work``, asked for :data:`BUSY_DELAY_MS` ago, goes on."""
@@ -652,8 +653,25 @@ class Explorer(pn.viewable.Viewer):
         tab, traj = self._shown_tab, self.trajectory
         if traj is None or tab in self._filled:
             return
-        self._tab_sources[tab].data = pb.plotted_columns(traj, tab)
-        self._filled.add(tab)
+        self._filled.add(tab)  # asked for: the columns follow from the worker thread
+        self._fills.submit((tab, traj))
+        self._schedule(partial(self._show_busy, self._fills), delay_ms=BUSY_DELAY_MS)
+
+    def _compute_fill(self, item: tuple[str, Trajectory]) -> None:
+        """The columns of a tab opened after its run (worker thread: the energy integrals
+        of a stiff run may take seconds, which the page's event loop must not wait for)."""
+        tab, traj = item
+        try:
+            data = pb.plotted_columns(traj, tab)
+        except Exception as exc:  # noqa: BLE001 - the page reports it and the server lives on
+            kind = "" if isinstance(exc, RollerRacerError) else f"unexpected {type(exc).__name__}: "
+            self._schedule(partial(self._apply_error, f"{kind}{exc}"))
+            return
+        self._schedule(partial(self._apply_fill, tab, traj, data))
+
+    def _apply_fill(self, tab: str, traj: Trajectory, data: dict[str, np.ndarray]) -> None:
+        if traj is self.trajectory and tab in self._tab_sources:  # else a newer run is shown
+            self._tab_sources[tab].data = data
 
     def _draw_time(self, index: int) -> None:
         traj = self.trajectory
