@@ -15,13 +15,14 @@ PACKAGE = Path(__file__).resolve().parents[1] / "src" / "rollerracer"
 
 #: lowest first; the first path component below rollerracer decides the layer
 LAYERS: tuple[tuple[str, ...], ...] = (
-    ("errors", "_validate", "_version"),
-    ("params", "control", "hinge_control", "state", "geometry", "symbolic", "friction"),
-    ("io", "presets"),
+    ("errors", "_validate", "_version", "units"),
+    ("params", "controls", "control", "hinge_control", "state", "geometry", "symbolic",
+     "friction"),
+    ("io", "scenario", "presets"),
     ("model",),
     ("trajectory",),
     ("engines",),
-    ("simulation",),
+    ("simulation", "feedback_run"),
     ("analysis",),
     ("plotting", "studies"),
     ("paper",),

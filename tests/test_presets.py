@@ -121,8 +121,10 @@ def test_with_config_layers_and_switches_control_kind():
     assert q.params == p.params.replace(k1=0.5) and q.t_end == 7.0
     r = p.with_config({"control": {"kind": "fourier", "Omega": 2.0, "sin": [0.1]}})
     assert r.control == Fourier(Omega=2.0, sin=(0.1,))
-    assert override_keys(r.control)[-9:] == (
-        "Omega", "a0", "v1_0", "psi_0", "x_0", "y_0", "phi_0", "dphi_0", "t_end"
+    # the horizon (t0, t_end) and the floor (mu, N1, N2, gravity) follow the initial state
+    assert override_keys(r.control)[-14:] == (
+        "Omega", "a0", "v1_0", "psi_0", "x_0", "y_0", "phi_0", "dphi_0", "t0", "t_end",
+        "mu", "N1", "N2", "gravity",
     )
     assert r.with_overrides({"a0": 0.2}).control == Fourier(Omega=2.0, a0=0.2, sin=(0.1,))
     with pytest.raises(ConfigError, match="allowed keys: .*Omega, a0, v1_0"):

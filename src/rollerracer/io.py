@@ -21,7 +21,6 @@ from __future__ import annotations
 
 import contextlib
 import dataclasses
-import json
 import math
 import os
 import tempfile
@@ -31,9 +30,8 @@ from pathlib import Path
 from typing import IO, Any
 
 from ._validate import check_keys
-from .control import CONTROL_KEYS
+from .controls import check_control_table
 from .errors import ConfigError, OutputError
-from .hinge_control import SERVO_KEYS, TORQUE_KEYS
 from .params import PhysicalParams, ReducedParams
 from .state import INITIAL_KEYS
 
@@ -54,20 +52,22 @@ __all__ = [
 ]
 
 #: Tables of a configuration file (``[physical]`` replaces ``[params]`` for a real vehicle).
-SECTIONS: tuple[str, ...] = ("params", "physical", "control", "initial")
+SECTIONS: tuple[str, ...] = ("params", "physical", "control", "initial", "floor")
 #: Descriptive top-level strings (used by the preset files).
 TEXT_KEYS: tuple[str, ...] = ("name", "figure", "source", "description")
 #: Keys of the ``[params]`` table.
 PARAM_KEYS: tuple[str, ...] = tuple(f.name for f in dataclasses.fields(ReducedParams))
+#: the key of a vehicle table ([params] or [physical]) that declares its unit system
+UNITS_KEY = "units"
 #: Keys of the ``[physical]`` table (masses, offsets, central moments, wheels, friction).
 PHYSICAL_KEYS: tuple[str, ...] = tuple(
     f.name for f in dataclasses.fields(PhysicalParams) if f.name != "formal"
 )
 
-#: kinds of a ``[control]`` table that drive the hinge by a torque, with their keys
-HINGE_KINDS: dict[str, tuple[str, ...]] = {"torque": TORQUE_KEYS, "servo": SERVO_KEYS}
+#: keys of the ``[floor]`` table (the Coulomb law of the ground)
+FLOOR_KEYS: tuple[str, ...] = ("mu", "normal_loads", "gravity")
 
-_TOP_LEVEL: tuple[str, ...] = (*TEXT_KEYS, "t_end", *SECTIONS)
+_TOP_LEVEL: tuple[str, ...] = (*TEXT_KEYS, "t0", "t_end", *SECTIONS)
 
 
 def validate_config(data: Mapping[str, Any], where: str = "config") -> dict[str, Any]:
@@ -86,38 +86,18 @@ def validate_config(data: Mapping[str, Any], where: str = "config") -> dict[str,
     for key in TEXT_KEYS:
         if key in data and not isinstance(data[key], str):
             raise ConfigError(f"{where}: {key} must be a string, got {data[key]!r}")
-    check_keys(data.get("params", {}), PARAM_KEYS, "key(s) in [params]", where)
-    check_keys(data.get("physical", {}), PHYSICAL_KEYS, "key(s) in [physical]", where)
+    check_keys(data.get("params", {}), (*PARAM_KEYS, UNITS_KEY), "key(s) in [params]", where)
+    check_keys(data.get("physical", {}), (*PHYSICAL_KEYS, UNITS_KEY), "key(s) in [physical]",
+               where)  # fmt: skip
     if "params" in data and "physical" in data:
         raise ConfigError(
             f"{where}: give [params] (the reduced parameters) or [physical] (masses, lengths "
             "and central moments, from which they follow), not both"
         )
     check_keys(data.get("initial", {}), INITIAL_KEYS, "key(s) in [initial]", where)
-    control = data.get("control", {})
-    kind = control.get("kind", "harmonic")
-    if kind in HINGE_KINDS:
-        check_keys(control, HINGE_KINDS[kind], f"key(s) in [control] of kind {kind!r}", where)
-        reference = control.get("reference")
-        if kind == "servo" and reference is not None:
-            if not isinstance(reference, Mapping):
-                raise ConfigError(f"{where}: [control.reference] must be a table, got "
-                                  f"{reference!r}")  # fmt: skip
-            ref_kind = reference.get("kind", "harmonic")
-            if ref_kind not in CONTROL_KEYS:
-                raise ConfigError(
-                    f"{where}: [control.reference] must be an angle control, got kind "
-                    f"{ref_kind!r}; allowed kinds: {', '.join(CONTROL_KEYS)}"
-                )
-            check_keys(reference, CONTROL_KEYS[ref_kind],
-                       f"key(s) in [control.reference] of kind {ref_kind!r}", where)  # fmt: skip
-    elif kind not in CONTROL_KEYS:
-        raise ConfigError(
-            f"{where}: unknown control kind {kind!r}; allowed kinds: "
-            f"{', '.join((*CONTROL_KEYS, *HINGE_KINDS))}"
-        )
-    else:
-        check_keys(control, CONTROL_KEYS[kind], f"key(s) in [control] of kind {kind!r}", where)
+    check_keys(data.get("floor", {}), FLOOR_KEYS, "key(s) in [floor]", where)
+    if "control" in data:
+        check_control_table(data["control"], f"{where} [control]")
     return {k: (dict(v) if isinstance(v, Mapping) else v) for k, v in data.items()}
 
 
@@ -130,37 +110,42 @@ def loads_config(text: str, where: str = "<string>") -> dict[str, Any]:
     return validate_config(data, where)
 
 
-def _toml_value(key: str, value: Any) -> str:
-    if isinstance(value, str):
-        return json.dumps(value, ensure_ascii=False)  # JSON escapes are valid TOML escapes
-    if isinstance(value, bool) or not isinstance(value, int | float | list | tuple):
-        raise ConfigError(f"cannot write {key} = {value!r} to a configuration")
+def _plain(key: str, value: Any) -> Any:
+    """``value`` as TOML-ready data: floats (ints stay ints), strings, lists, tables."""
+    if isinstance(value, Mapping):
+        return {k: _plain(k, v) for k, v in value.items() if v is not None}
     if isinstance(value, list | tuple):
-        return "[" + ", ".join(_toml_value(key, v) for v in value) + "]"
+        return [_plain(key, v) for v in value]
+    if isinstance(value, str):
+        return value
+    if isinstance(value, bool) or not isinstance(value, int | float):
+        raise ConfigError(f"cannot write {key} = {value!r} to a configuration")
+    if isinstance(value, int):
+        return value
     value = float(value)
-    if not math.isfinite(value):
-        raise ConfigError(f"cannot write {key} = {value!r} to a configuration: not finite")
-    return repr(value)  # the shortest text that reads back as the same float
+    if math.isnan(value):
+        raise ConfigError(f"cannot write {key} = {value!r} to a configuration: not a number")
+    return value  # tomli_w writes the shortest text that reads back as the same float
 
 
 def dumps_config(config: Mapping[str, Any]) -> str:
     """A configuration (the layout :func:`loads_config` reads) as TOML text.
 
-    Numbers are written as floats in their shortest exact form, so
-    ``loads_config(dumps_config(c))`` gives back the same values.
+    Numbers are written in their shortest exact form (``inf`` as TOML's inf, e.g. a servo's
+    unlimited torque), sub-tables (a servo's reference) and arrays of tables (a schedule's
+    segments) as TOML writes them, so ``loads_config(dumps_config(c))`` gives back the same
+    values.
 
     Raises:
-        ConfigError: unknown sections or keys, or a value that is not a string, a finite
-            number or a list of numbers.
+        ConfigError: unknown sections or keys, or a value that is not a string, a number that
+            is not NaN, a list or a table.
     """
+    import tomli_w
+
     config = validate_config(config)
-    lines = [f"{k} = {_toml_value(k, config[k])}" for k in _TOP_LEVEL
-             if k in config and k not in SECTIONS]
-    for section in SECTIONS:
-        if section in config:
-            lines += ["", f"[{section}]"]
-            lines += [f"{k} = {_toml_value(k, v)}" for k, v in config[section].items()]
-    return "\n".join(lines) + "\n"
+    ordered = {k: _plain(k, config[k]) for k in _TOP_LEVEL if k in config and k not in SECTIONS}
+    ordered.update({k: _plain(k, config[k]) for k in SECTIONS if k in config})
+    return tomli_w.dumps(ordered)
 
 
 def load_config(path: str | os.PathLike[str]) -> dict[str, Any]:

@@ -30,17 +30,15 @@ import functools
 import re
 import types
 from collections.abc import Mapping
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from importlib import resources
 from typing import Any
 
-from ._validate import check_keys
-from ._validate import finite_float as _as_float
-from .control import Control
-from .errors import ConfigError, InvalidParameterError
-from .hinge_control import any_control_from_mapping, flat_control_keys, override_control
+from .controls import flat_control_keys
+from .errors import ConfigError
 from .io import INITIAL_KEYS, PARAM_KEYS, PHYSICAL_KEYS, loads_config, validate_config
 from .params import PhysicalParams, ReducedParams
+from .scenario import FLOOR_OVERRIDE_KEYS, Provenance, Scenario
 from .state import State
 
 __all__ = [
@@ -54,72 +52,94 @@ __all__ = [
 ]
 
 
-def _check_t_end(value: Any) -> float:
-    t_end = _as_float("t_end", value)
-    if not t_end > 0:
-        raise InvalidParameterError(f"t_end must be > 0, got {t_end!r}")
-    return t_end
-
-
-def override_keys(control: Control, physical: bool = False) -> tuple[str, ...]:
+def override_keys(control: Any, physical: bool = False) -> tuple[str, ...]:
     """The flat keys accepted by :meth:`Preset.with_overrides` for a preset with ``control``.
 
-    All ReducedParams fields (the PhysicalParams fields instead when ``physical``), the scalar
+    The vehicle's fields (ReducedParams, or PhysicalParams when ``physical``), the scalar
     fields of the control (alpha, Omega, beta for a harmonic control; Omega, a0 for a Fourier
-    one), the initial-state keys and ``t_end``.
+    one), the initial-state keys, the horizon (t0, t_end) and the floor (mu, N1, N2, gravity).
     """
     scalars = flat_control_keys(control)
-    return (*(PHYSICAL_KEYS if physical else PARAM_KEYS), *scalars, *INITIAL_KEYS, "t_end")
+    return (*(PHYSICAL_KEYS if physical else PARAM_KEYS), *scalars, *INITIAL_KEYS, "t0",
+            "t_end", *FLOOR_OVERRIDE_KEYS)  # fmt: skip
 
 
 @dataclass(frozen=True)
 class Preset:
-    """A complete problem: parameters, control, initial state and time span, with its source.
+    """A named scenario with its source: metadata plus a :class:`~rollerracer.Scenario`.
 
     Attributes:
         name: short name (``fig3`` ...), the file name of the preset.
         figure: the figure panel it reproduces (``"Fig. 3"``).
         source: citation of the figure and its caption.
         description: one line on what the run shows.
-        params: the reduced parameters.
-        control: the prescribed hinge angle φ(t).
-        initial: read-only mapping with keys v1_0, psi_0, x_0, y_0 (and phi_0, dphi_0 when
-            given), ready for ``simulate(..., **preset.initial)``; :attr:`state` is the same
-            as a :class:`~rollerracer.state.State`.
-        t_end: end of the time span (> 0); the runs start at t = 0.
-        physical: the physical parameters when the preset gives them (then ``params`` is
-            ``physical.reduced()``), else None.
+        scenario: the problem itself (vehicle, control, state, horizon, floor, units,
+            provenance).
+
+    The scenario's fields read through as before: ``params`` (reduced), ``physical`` (or
+    None), ``control``, ``initial`` (the ``[initial]`` table), ``state``, ``t_end``,
+    ``floor``, ``units``.
     """
 
     name: str
     figure: str
     source: str
     description: str
-    params: ReducedParams
-    control: Control
-    initial: Mapping[str, float] = field(hash=False)
-    t_end: float
-    physical: PhysicalParams | None = None
+    scenario: Scenario
 
     def __post_init__(self) -> None:
-        values = State.from_initial(self.initial).as_initial()
-        object.__setattr__(self, "initial", types.MappingProxyType(values))
-        object.__setattr__(self, "t_end", _check_t_end(self.t_end))
-        if self.physical is not None and self.physical.reduced() != self.params:
-            raise ConfigError(
-                f"preset {self.name!r}: params must be physical.reduced() when the physical "
-                "parameters are given"
-            )
+        if not isinstance(self.scenario, Scenario):
+            raise ConfigError(f"preset {self.name!r}: scenario must be a Scenario, got "
+                              f"{self.scenario!r}")  # fmt: skip
+
+    @property
+    def params(self) -> ReducedParams:
+        """The reduced parameters."""
+        return self.scenario.params
+
+    @property
+    def physical(self) -> PhysicalParams | None:
+        """The physical parameters when the preset gives them, else None."""
+        return self.scenario.physical
+
+    @property
+    def control(self) -> Any:
+        """The hinge control."""
+        return self.scenario.control
+
+    @property
+    def initial(self) -> Mapping[str, float]:
+        """Read-only ``[initial]`` table (v1_0, psi_0, x_0, y_0, and phi_0, dphi_0 if given)."""
+        return types.MappingProxyType(self.scenario.initial)
+
+    @property
+    def state(self) -> State:
+        """The initial state."""
+        return self.scenario.state
+
+    @property
+    def t_end(self) -> float:
+        """End of the time span."""
+        return self.scenario.t_end
+
+    @property
+    def floor(self):
+        """The Coulomb law of the floor, or None."""
+        return self.scenario.floor
+
+    @property
+    def units(self) -> str:
+        """"SI" or "dimensionless"."""
+        return self.scenario.units
 
     @property
     def simulation_params(self) -> ReducedParams | PhysicalParams:
         """What to pass to ``simulate``: the physical parameters when known, else the reduced."""
-        return self.physical if self.physical is not None else self.params
+        return self.scenario.vehicle
 
-    @property
-    def state(self) -> State:
-        """The initial state as a :class:`~rollerracer.state.State`."""
-        return State.from_initial(self.initial)
+    def with_scenario(self, scenario: Scenario) -> Preset:
+        """The same metadata around another scenario."""
+        return dataclasses.replace(self, scenario=scenario)
 
     def with_overrides(self, mapping: Mapping[str, Any]) -> Preset:
         """Apply flat ``--set``-style overrides such as ``{"alpha": 1.5, "t_end": 300}``.
@@ -129,79 +149,22 @@ class Preset:
                 (see :func:`override_keys`).
             InvalidParameterError: a new value is invalid.
         """
-        physical = self.physical is not None
-        check_keys(mapping, override_keys(self.control, physical), "key(s)")
-        control = {k: v for k, v in mapping.items() if k in flat_control_keys(self.control)}
-        initial = {k: v for k, v in mapping.items() if k in INITIAL_KEYS}
-        changes: dict[str, Any] = {}
-        if physical:
-            new = {k: v for k, v in mapping.items() if k in PHYSICAL_KEYS}
-            if new:
-                merged = {**self.physical.as_dict(), **new}
-                changes["physical"] = PhysicalParams.from_mapping(merged)
-                changes["params"] = changes["physical"].reduced()
-        else:
-            params = {k: v for k, v in mapping.items() if k in PARAM_KEYS}
-            if params:
-                changes["params"] = self.params.replace(**params)
-        return dataclasses.replace(
-            self,
-            **changes,
-            control=override_control(self.control, control),
-            initial={**self.initial, **initial},
-            t_end=mapping.get("t_end", self.t_end),
-        )
+        return self.with_scenario(self.scenario.with_overrides(mapping))
 
-    def with_config(self, config: Mapping[str, Any]) -> Preset:
-        """Layer a configuration (as returned by :func:`rollerracer.io.load_config`) on top.
-
-        Keys present in the configuration replace those of the preset; the others are kept. A
-        ``[control]`` table without ``kind``, or of the same kind, changes only the keys it
-        gives; one of another kind replaces the control entirely.
-        """
-        config = validate_config(config)
-        changes: dict[str, Any] = {
-            k: config[k] for k in ("name", "figure", "source", "description") if k in config
-        }
-        if "params" in config:
-            changes["params"] = ReducedParams.from_mapping(
-                {**self.params.as_dict(), **config["params"]}
-            )
-            changes["physical"] = None  # reduced values given: the physical ones no longer hold
-        if "physical" in config:
-            old_physical = self.physical.as_dict() if self.physical is not None else {}
-            physical = PhysicalParams.from_mapping({**old_physical, **config["physical"]})
-            changes["physical"], changes["params"] = physical, physical.reduced()
-        if "control" in config:
-            new = dict(config["control"])
-            old = self.control.as_dict()
-            kind = new.setdefault("kind", old["kind"])
-            changes["control"] = any_control_from_mapping(
-                {**old, **new} if kind == old["kind"] else new
-            )
-        if "initial" in config:
-            changes["initial"] = {**self.initial, **config["initial"]}
-        if "t_end" in config:
-            changes["t_end"] = config["t_end"]
-        return dataclasses.replace(self, **changes)
+    def with_config(self, config: Mapping[str, Any], where: str = "config") -> Preset:
+        """Layer a configuration (as returned by :func:`rollerracer.io.load_config`) on top
+        (see :meth:`rollerracer.Scenario.with_config`)."""
+        config = validate_config(config, where)
+        texts = {k: config[k] for k in ("name", "figure", "source", "description") if k in config}
+        scenario = self.scenario.with_config(config, where)
+        return dataclasses.replace(self, **texts, scenario=scenario)
 
     def as_config(self) -> dict[str, Any]:
         """This preset as a configuration dict (the layout of the preset files)."""
-        parameters = (
-            {"params": self.params.as_dict()}
-            if self.physical is None
-            else {"physical": {k: v for k, v in self.physical.as_dict().items() if v is not None}}
-        )
-        return {
-            "name": self.name,
-            "figure": self.figure,
-            "source": self.source,
-            "description": self.description,
-            "t_end": self.t_end,
-            **parameters,
-            "control": self.control.as_dict(),
-            "initial": dict(self.initial),
-        }
+        config = self.scenario.as_config()
+        texts = {"name": self.name, "figure": self.figure, "source": self.source,
+                 "description": self.description}  # fmt: skip
+        return {**texts, **{k: v for k, v in config.items() if k != "name"}}
 
 
 def _natural_key(name: str) -> tuple[Any, ...]:
@@ -234,26 +197,17 @@ def hinge_preset_names() -> tuple[str, ...]:
 
 
 def _from_config(config: Mapping[str, Any], where: str) -> Preset:
-    for key in ("name", "figure", "source", "description", "t_end", "control"):
+    for key in ("name", "figure", "source", "description"):
         if key not in config:
             raise ConfigError(f"{where}: missing key {key!r}")
-    if "params" not in config and "physical" not in config:
-        raise ConfigError(f"{where}: missing key 'params' (or 'physical')")
-    physical = (
-        PhysicalParams.from_mapping(config["physical"]) if "physical" in config else None
-    )
+    scenario = Scenario.from_config(config, where)
+    name = config["name"]
     return Preset(
-        name=config["name"],
+        name=name,
         figure=config["figure"],
         source=config["source"],
         description=config["description"],
-        physical=physical,
-        params=physical.reduced() if physical is not None else ReducedParams.from_mapping(
-            config["params"]
-        ),
-        control=any_control_from_mapping(config["control"]),
-        initial=config.get("initial", {}),
-        t_end=config["t_end"],
+        scenario=dataclasses.replace(scenario, provenance=Provenance(base=name)),
     )
 
 
@@ -276,35 +230,13 @@ def preset(name: str) -> Preset:
     return result
 
 
-def _short(value: Any) -> str:
-    if isinstance(value, list):
-        return "[" + ", ".join(_short(v) for v in value) + "]"
-    if isinstance(value, float):
-        return f"{value:.10g}"
-    return str(value)
-
-
-def provenance(problem: Preset) -> str:
+def provenance(problem: Preset | Scenario) -> str:
     """Where a problem comes from, in one line, for file metadata and figure titles.
 
-    ``"preset fig3"`` when ``problem`` equals the shipped preset of its name in every value
-    (parameters, control, initial state, t_end); otherwise ``"custom, from fig3 with
-    alpha=0.5, k1=0.1"`` listing the values that differ (parameters, control, initial state,
-    then t_end), or ``"custom (not a shipped preset: 'name')"`` when no shipped preset has its
-    name. Found by comparing values, so a change that restores a preset's value is no change.
+    ``"preset fig3"`` for a shipped preset unchanged in every value; ``"custom, from fig3 with
+    alpha=0.5, k1=0.1"`` listing every value that differs from it (vehicle, control, initial
+    state, horizon, floor); ``"custom"`` (with the file it was read from, if any) for a
+    scenario not derived from a preset. See :class:`rollerracer.scenario.Provenance`.
     """
-    if problem.name not in (*preset_names(), *hinge_preset_names()):
-        return f"custom (not a shipped preset: {problem.name!r})"
-    base = preset(problem.name)
-    old, new = base.control.as_dict(), problem.control.as_dict()
-    pairs = [(k, base.params.as_dict()[k], v) for k, v in problem.params.as_dict().items()]
-    if old["kind"] != new["kind"]:
-        pairs += [(k, None, v) for k, v in new.items()]
-    else:
-        pairs += [(k, old.get(k), v) for k, v in new.items()]
-    pairs += [(k, base.initial.get(k), v) for k, v in problem.initial.items()]
-    pairs.append(("t_end", base.t_end, problem.t_end))
-    changed = [f"{k}={_short(v)}" for k, a, v in pairs if a != v]
-    if not changed:
-        return f"preset {problem.name}"
-    return f"custom, from {problem.name} with {', '.join(changed)}"
+    scenario = problem.scenario if isinstance(problem, Preset) else problem
+    return scenario.provenance.label()

@@ -1,12 +1,19 @@
-"""One entry point for the motion of the Roller Racer: ``simulate(params, control, t_end)``.
+"""One entry point for the motion of the Roller Racer: ``simulate(scenario)``.
 
-``simulate`` validates the inputs that every run shares (the time span, the output times, the
-initial :class:`~rollerracer.state.State`), builds a :class:`~rollerracer.engines.Problem` and
-hands it to an engine of :mod:`rollerracer.engines`: ``"ode"`` (solve_ivp), ``"periodic"``
+``simulate`` takes a :class:`~rollerracer.scenario.Scenario` (the problem as one value; the
+older ``simulate(params, control, t_end, state, ...)`` builds one and keeps working), validates
+the output times, builds a :class:`~rollerracer.engines.Problem` and hands it to an engine of
+:mod:`rollerracer.engines`: ``"ode"`` (solve_ivp), ``"periodic"``
 (the period map), or ``"auto"`` (the most suitable registered engine for the problem and the
 horizon). Engine options are given either as an engine object (``engine=ODE(rtol=1e-12)``) or
 as keywords next to an engine name (``engine="ode", rtol=1e-12``); an option the chosen engine
 does not have is an error.
+
+A horizon that starts at t0 > 0 runs the control shifted by t0
+(:func:`rollerracer.controls.shift_control`) from t = 0 and adds t0 to the times, so every
+engine continues a run. A :class:`~rollerracer.controls.Feedback` control is integrated from
+decision to decision (:mod:`rollerracer.feedback_run`). The trajectory carries the scenario's
+provenance and unit system.
 """
 
 from __future__ import annotations
@@ -17,10 +24,12 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from ._validate import finite_float
+from .controls import shift_control
 from .engines import Engine, Problem, choose_engine, make_engine
 from .errors import IntegrationError, InvalidParameterError
 from .model import Model
 from .params import PhysicalParams, ReducedParams
+from .scenario import Scenario
 from .state import State
 from .trajectory import Trajectory
 
@@ -32,8 +41,9 @@ DEFAULT_SAMPLES = 2001
 MAX_SAMPLES = 2_000_000
 
 
-def sample_times(t_end: float, samples: int | None, t_eval: ArrayLike | None) -> np.ndarray:
-    """The output times: ``t_eval`` if given, else ``samples`` evenly spaced in [0, t_end]."""
+def sample_times(t_end: float, samples: int | None, t_eval: ArrayLike | None,
+                 t0: float = 0.0) -> np.ndarray:
+    """The output times: ``t_eval`` if given, else ``samples`` evenly spaced in [t0, t_end]."""
     if t_eval is not None:
         if samples is not None:
             raise InvalidParameterError("give samples or t_eval, not both")
@@ -49,9 +59,10 @@ def sample_times(t_end: float, samples: int | None, t_eval: ArrayLike | None) ->
                 f"t_eval may have at most {MAX_SAMPLES} times, got {times.size}")
         if not np.all(np.isfinite(times)) or np.any(np.diff(times) <= 0):
             raise InvalidParameterError("t_eval must be finite and strictly increasing")
-        if times[0] < 0 or times[-1] > t_end:
+        if times[0] < t0 or times[-1] > t_end:
             raise InvalidParameterError(
-                f"t_eval must lie in [0, t_end] = [0, {t_end:g}], got [{times[0]:g}, {times[-1]:g}]"
+                f"t_eval must lie in [t0, t_end] = [{t0:g}, {t_end:g}], got [{times[0]:g}, "
+                f"{times[-1]:g}]"
             )
         return times
     samples = DEFAULT_SAMPLES if samples is None else samples
@@ -61,7 +72,7 @@ def sample_times(t_end: float, samples: int | None, t_eval: ArrayLike | None) ->
         raise InvalidParameterError(
             f"samples must be at most {MAX_SAMPLES}, got {samples!r}"
         )
-    times = np.linspace(0.0, t_end, int(samples))
+    times = np.linspace(t0, t_end, int(samples))
     times[-1] = t_end
     return times
 
@@ -89,9 +100,9 @@ def _initial_state(state: State | None, keywords: dict[str, Any]) -> State:
 
 
 def simulate(
-    params: ReducedParams | PhysicalParams,
-    control: Any,
-    t_end: float,
+    scenario: Scenario | ReducedParams | PhysicalParams,
+    control: Any = None,
+    t_end: float | None = None,
     state: State | None = None,
     *,
     engine: str | Engine = "auto",
@@ -106,50 +117,96 @@ def simulate(
     dphi_0: float | None = None,
     **engine_options: Any,
 ) -> Trajectory:
-    """Integrate the Roller Racer from t = 0 to ``t_end``.
+    """Integrate the Roller Racer over the horizon of ``scenario``.
 
     Parameters
     ----------
-    params
-        Reduced (the paper's) or physical parameters; with physical parameters that give the
-        wheel radii, the wheel rotation angles are computed too.
-    control
-        The hinge control, e.g. a prescribed angle :class:`~rollerracer.control.Harmonic`.
-    t_end
-        Final time (> 0); the last sample is exactly at ``t_end``.
-    state
-        The initial :class:`~rollerracer.state.State` (default: at rest at the origin). The
-        keywords ``v1_0, psi_0, x_0, y_0, phi_0, dphi_0`` override single fields of it.
+    scenario
+        The problem (:class:`~rollerracer.scenario.Scenario`): vehicle, control, initial
+        state, horizon [t0, t_end], floor, units. Older scripts pass ``params, control,
+        t_end[, state]`` instead (reduced or physical parameters, a control, the end time;
+        the keywords ``friction`` and ``v1_0, psi_0, x_0, y_0, phi_0, dphi_0`` belong to that
+        form only), which builds the scenario.
     engine
         ``"auto"`` (default: the registered engine best suited to the problem and horizon),
         an engine name (``"ode"``, ``"periodic"``, ...) or an engine object such as
         ``ODE(method="Radau", rtol=1e-8)``.
     samples, t_eval
-        Output times: ``samples`` evenly spaced in [0, t_end] (default 2001) or explicit
-        increasing times.
-    friction
-        A ground-friction law for the engines that model one (skidding).
+        Output times: ``samples`` evenly spaced in [t0, t_end] (default 2001) or explicit
+        increasing times in [t0, t_end].
     **engine_options
         Options of the named engine, e.g. ``rtol=1e-12`` or ``method="Radau"``; an option the
         engine does not have is an :class:`InvalidParameterError` (never ignored).
     """
-    reduced, physical = split_params(params)
+    legacy = {"v1_0": v1_0, "psi_0": psi_0, "x_0": x_0, "y_0": y_0, "phi_0": phi_0,
+              "dphi_0": dphi_0}  # fmt: skip
+    if isinstance(scenario, Scenario):
+        given = [name for name, value in (("control", control), ("t_end", t_end),
+                                          ("state", state), ("friction", friction),
+                                          *legacy.items()) if value is not None]  # fmt: skip
+        if given:
+            raise InvalidParameterError(
+                f"simulate(scenario) takes the problem from the scenario; got also "
+                f"{', '.join(given)}: change the scenario instead "
+                "(scenario.replace(...) or scenario.with_overrides({...}))"
+            )
+        return run_scenario(scenario, engine=engine, samples=samples, t_eval=t_eval,
+                            **engine_options)  # fmt: skip
+    problem = scenario_from_arguments(scenario, control, t_end, state, friction, legacy)
+    trajectory = run_scenario(problem, engine=engine, samples=samples, t_eval=t_eval,
+                              label=False, **engine_options)  # fmt: skip
+    return trajectory
+
+
+def scenario_from_arguments(params: Any, control: Any, t_end: Any, state: State | None,
+                            friction: Any, keywords: dict[str, Any]) -> Scenario:
+    """The scenario of the older call ``simulate(params, control, t_end, state, ...)``."""
+    split_params(params)  # the message of a wrong type
+    if control is None or t_end is None:
+        raise InvalidParameterError(
+            "simulate needs a Scenario, or params, control and t_end"
+        )
     t_end = finite_float("t_end", t_end)
     if t_end <= 0:
         raise InvalidParameterError(f"t_end must be > 0, got {t_end!r}")
-    initial = _initial_state(
-        state,
-        {"v1_0": v1_0, "psi_0": psi_0, "x_0": x_0, "y_0": y_0,
-         "phi_0": phi_0, "dphi_0": dphi_0},
-    )  # fmt: skip
-    times = sample_times(t_end, samples, t_eval)
-    problem = Problem(Model(reduced), control, initial, physical=physical, friction=friction)
-    runner = _resolve(engine, engine_options, problem, t_end)
+    initial = _initial_state(state, keywords)
+    return Scenario(vehicle=params, control=control, t_end=t_end, state=initial,
+                    floor=friction)  # fmt: skip
+
+
+def run_scenario(scenario: Scenario, *, engine: str | Engine = "auto",
+                 samples: int | None = None, t_eval: ArrayLike | None = None,
+                 label: bool = True, **engine_options: Any) -> Trajectory:
+    """The run of ``scenario`` (what :func:`simulate` does once it has a scenario)."""
+    times = sample_times(scenario.t_end, samples, t_eval, scenario.t0)
+    from .controls import Feedback
+
+    if isinstance(scenario.control, Feedback):
+        from .feedback_run import run_feedback
+
+        return run_feedback(scenario, times, engine, engine_options)
+    trajectory = _run_segment(scenario, scenario.control, scenario.state, times, engine,
+                              engine_options, scenario.t0)  # fmt: skip
+    info = {**trajectory.info, "unit_system": scenario.units}
+    if label:
+        info["provenance"] = scenario.label
+    return trajectory.replace(info=info)
+
+
+def _run_segment(scenario: Scenario, control: Any, initial: State, times: np.ndarray,
+                 engine: str | Engine, engine_options: dict[str, Any],
+                 t0: float) -> Trajectory:
+    """One engine run of ``control`` from ``initial`` at ``t0``, sampled at ``times`` (in
+    absolute time): the engine integrates from 0 with the control shifted by ``t0``."""
+    reduced, physical = scenario.params, scenario.physical
+    local = shift_control(control, t0)
+    problem = Problem(Model(reduced), local, initial, physical=physical, friction=scenario.floor)
+    runner = _resolve(engine, engine_options, problem, float(times[-1]) - t0)
     runner.check(problem)
     # every trajectory carries lambda1, lambda2
-    problem.model.check_reactions(control if problem.has_angle_control else None)
+    problem.model.check_reactions(local if problem.has_angle_control else None)
     try:
-        trajectory = runner.run(problem, times)
+        trajectory = runner.run(problem, times - t0 if t0 else times)
     except (OverflowError, ZeroDivisionError, FloatingPointError, MemoryError) as error:
         # a backstop: the checks before a run should leave none of these
         raise IntegrationError(
@@ -157,6 +214,8 @@ def simulate(
             f"(params {reduced.as_dict()}, control {control!r}, initial {initial!r})"
         ) from None
     _check_finite(trajectory)
+    if t0:
+        trajectory = trajectory.replace(t=times, control=control)
     return trajectory
 
 

@@ -51,6 +51,7 @@ from .io import atomic_path
 from .model.hinge import ENERGY_COLUMNS, kinematic_energy_columns
 from .params import ReducedParams
 from .presets import Preset, provenance
+from .units import quantity_unit, unit
 
 if TYPE_CHECKING:
     import xarray
@@ -75,29 +76,42 @@ __all__ = [
 
 @dataclass(frozen=True)
 class Column:
-    """A column a trajectory may carry: its name, one-line description, units and group.
+    """A column a trajectory may carry: its name, one-line description, dimension and group.
 
     Optional columns of one ``group`` (e.g. the four wheel angles) are present all or none.
-    Units are those of the run's parameters: the paper's numbers are dimensionless, so "1"
-    stands for "in the units of the parameters" and angles are in "rad".
+    The unit follows from the dimension in the run's unit system (:mod:`rollerracer.units`):
+    :meth:`Trajectory.column_units`.
     """
 
     name: str
     description: str
-    units: str = "1"
+    dimension: str = "1"
     required: bool = False
     group: str | None = None
 
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "dimension", _LEGACY_UNITS.get(self.dimension, self.dimension))
+        unit(self.dimension)  # an unknown dimension is an error
+
+    @property
+    def units(self) -> str:
+        """The unit in the dimensionless system (the paper's)."""
+        return unit(self.dimension)
+
+
+#: unit strings of older column declarations, read as dimensions
+_LEGACY_UNITS = {"rad": "angle", "rad/1": "angular_rate"}
 
 #: Every known column by name, required ones first; engines register their own optional columns.
 COLUMNS: dict[str, Column] = {}
 
 
 def register_column(
-    name: str, description: str, units: str = "1", *, group: str | None = None
+    name: str, description: str, dimension: str = "1", *, group: str | None = None
 ) -> Column:
-    """Declare an optional column (idempotent for an identical declaration)."""
-    column = Column(name, description, units, required=False, group=group or name)
+    """Declare an optional column of a ``dimension`` of :data:`rollerracer.units.DIMENSIONS`
+    (idempotent for an identical declaration)."""
+    column = Column(name, description, dimension, required=False, group=group or name)
     known = COLUMNS.get(name)
     if known is not None and known != column:
         raise ValueError(f"column {name!r} is already registered as {known!r}")
@@ -106,19 +120,19 @@ def register_column(
 
 
 for _column in (
-    Column("t", "time", "1", True),
-    Column("phi", "hinge angle phi between C1x1 and C2x2", "rad", True),
-    Column("dphi", "hinge angle rate dphi/dt", "rad/1", True),
-    Column("v1", "velocity of the hinge P along C1x1", "1", True),
-    Column("v2", "velocity of the hinge P along C1y1", "1", True),
-    Column("omega", "angular velocity of platform 1, dpsi/dt", "rad/1", True),
-    Column("psi", "heading of platform 1 (angle from Ox to C1x1)", "rad", True),
-    Column("x", "x coordinate of the hinge P", "1", True),
-    Column("y", "y coordinate of the hinge P", "1", True),
+    Column("t", "time", "time", True),
+    Column("phi", "hinge angle phi between C1x1 and C2x2", "angle", True),
+    Column("dphi", "hinge angle rate dphi/dt", "angular_rate", True),
+    Column("v1", "velocity of the hinge P along C1x1", "speed", True),
+    Column("v2", "velocity of the hinge P along C1y1", "speed", True),
+    Column("omega", "angular velocity of platform 1, dpsi/dt", "angular_rate", True),
+    Column("psi", "heading of platform 1 (angle from Ox to C1x1)", "angle", True),
+    Column("x", "x coordinate of the hinge P", "length", True),
+    Column("y", "y coordinate of the hinge P", "length", True),
     Column("lambda1", "multiplier of constraint f1: lateral force on wheel pair 1 along n1",
-           "1", True),
+           "force", True),
     Column("lambda2", "multiplier of constraint f2: the force on wheel pair 2 is -lambda2 n2",
-           "1", True),
+           "force", True),
 ):
     COLUMNS[_column.name] = _column
 for _name, _text in (
@@ -127,15 +141,16 @@ for _name, _text in (
     ("phi21", "rotation angle of wheel 1 of pair 2"),
     ("phi22", "rotation angle of wheel 2 of pair 2"),
 ):
-    register_column(_name, _text, "rad", group="wheels")
-for _name, _text in (
-    ("torque", "hinge torque tau on platform 2 about the hinge axis (-tau on platform 1)"),
-    ("power", "power of the hinge torque, tau dphi/dt"),
-    ("work", "work of the hinge torque since t[0], integral of tau dphi/dt"),
-    ("dissipated", "energy dissipated by viscous friction since t[0], integral of 2R"),
+    register_column(_name, _text, "angle", group="wheels")
+for _name, _text, _dimension in (
+    ("torque", "hinge torque tau on platform 2 about the hinge axis (-tau on platform 1)",
+     "torque"),
+    ("power", "power of the hinge torque, tau dphi/dt", "power"),
+    ("work", "work of the hinge torque since t[0], integral of tau dphi/dt", "energy"),
+    ("dissipated", "energy dissipated by viscous friction since t[0], integral of 2R", "energy"),
 ):
-    register_column(_name, _text, "1", group="energy")
-register_column("kinetic_energy", "kinetic energy T of the two platforms", "1")
+    register_column(_name, _text, _dimension, group="energy")
+register_column("kinetic_energy", "kinetic energy T of the two platforms", "energy")
 
 #: Columns every trajectory has, in order.
 REQUIRED_COLUMNS: tuple[str, ...] = tuple(c.name for c in COLUMNS.values() if c.required)
@@ -159,20 +174,24 @@ class _Descriptions(Mapping):
 #: One-line description of every column (also written as NetCDF ``long_name``).
 COLUMN_DESCRIPTIONS: Mapping[str, str] = _Descriptions()
 
-#: How units are written (NetCDF attribute ``units_note``, CSV line ``# units_note``).
-UNITS_NOTE = (
-    "The paper's quantities are dimensionless (its reduced units): units '1'. Angles are in "
-    "'rad'; time is dimensionless, so a rate such as omega is in 'rad/1' (per unit time). The "
-    "parameters J1 J2 M c1 c2 delta eps k1 k2 b1 b2 and the initial speeds and positions are "
-    "'1'; control angles (alpha, beta, a0, cos, sin) and psi_0, phi_0 are 'rad'; Omega and "
-    "dphi_0 are 'rad/1'."
-)
-#: Units of the parameters, the control fields and the initial state in the metadata.
-_META_UNITS = {
-    "control_alpha": "rad", "control_beta": "rad", "control_a0": "rad", "control_cos": "rad",
-    "control_sin": "rad", "control_Omega": "rad/1", "psi_0": "rad", "phi_0": "rad",
-    "dphi_0": "rad/1",
-}  # fmt: skip
+#: How units are written (NetCDF attribute ``units_note``, CSV line ``# units_note``), by
+#: unit system.
+UNITS_NOTES = {
+    "dimensionless": (
+        "The paper's quantities are dimensionless (its reduced units): units '1'. Angles are "
+        "in 'rad'; time is dimensionless, so a rate such as omega is in 'rad/1' (per unit "
+        "time). The parameters J1 J2 M c1 c2 delta eps k1 k2 b1 b2 and the initial speeds and "
+        "positions are '1'; control angles (alpha, beta, a0, cos, sin) and psi_0, phi_0 are "
+        "'rad'; Omega and dphi_0 are 'rad/1'."
+    ),
+    "SI": (
+        "SI units: lengths in m, time in s, angles in rad, speeds in m/s, rates in rad/s, "
+        "forces in N, torques in N m, power in W, energy in J, masses in kg, moments of "
+        "inertia in kg m^2; each column's and each parameter's unit is given with it."
+    ),
+}
+#: the note of the paper's dimensionless runs (kept for older imports)
+UNITS_NOTE = UNITS_NOTES["dimensionless"]
 #: Provenance of a run that was not labelled (parameters given directly).
 UNLABELLED = "custom (parameters given directly, no preset recorded)"
 #: First line of a CSV file written by :meth:`Trajectory.to_csv`.
@@ -466,7 +485,8 @@ class Trajectory:
             atol=self.atol,
             nfev=self.nfev,
             rollerracer_version=__version__,
-            units_note=UNITS_NOTE,
+            unit_system=self.units,
+            units_note=UNITS_NOTES[self.units],
             parameter_units=json.dumps(self.metadata_units()),
         )
         return meta
@@ -476,7 +496,16 @@ class Trajectory:
         names = [*self.params.as_dict(), *(f"control_{k}" for k in self.control.as_dict()
                                            if k != "kind"),
                  "t_0", "v1_0", "psi_0", "x_0", "y_0", "phi_0", "dphi_0"]  # fmt: skip
-        return {name: _META_UNITS.get(name, "1") for name in names}
+        return {name: quantity_unit(name.removeprefix("control_"), self.units) for name in names}
+
+    @property
+    def units(self) -> str:
+        """The unit system of the run: "SI" or "dimensionless" (the paper's)."""
+        return str(self.info.get("unit_system", "dimensionless"))
+
+    def column_units(self, name: str) -> str:
+        """The unit of the column ``name`` in this run's unit system."""
+        return unit(COLUMNS[name].dimension, self.units)
 
     def with_provenance(self, source: Any) -> Trajectory:
         """A copy labelled with where the run came from: a :class:`~rollerracer.presets.Preset`
@@ -493,7 +522,7 @@ class Trajectory:
 
     def _variable_attrs(self, name: str) -> dict[str, str]:
         column = COLUMNS[name]
-        return {"long_name": column.description, "units": column.units}
+        return {"long_name": column.description, "units": self.column_units(name)}
 
     def to_xarray(self) -> xarray.Dataset:
         """An :class:`xarray.Dataset` on the coordinate ``t``: every column with ``long_name``
@@ -512,7 +541,7 @@ class Trajectory:
         """The ``#`` lines that open :meth:`to_csv`: the metadata and the column units."""
         lines = [f"{CSV_SIGNATURE}: metadata as '# key: JSON value', then the column names"]
         lines += [f"# {key}: {json.dumps(value)}" for key, value in self.metadata().items()]
-        lines.append(f"# units: {json.dumps({c: COLUMNS[c].units for c in self.columns})}")
+        lines.append(f"# units: {json.dumps({c: self.column_units(c) for c in self.columns})}")
         lines.append("# long_names: "
                      + json.dumps({c: COLUMNS[c].description for c in self.columns}))
         return lines

@@ -585,14 +585,15 @@ def _assemble(dyn: _Dynamics, samples, switches, segments, limits, nfev) -> Skid
 _SKID_COLUMNS = (
     ("slip1", "1 while wheel pair 1 slips sideways, else 0", "1"),
     ("slip2", "1 while wheel pair 2 slips sideways, else 0", "1"),
-    ("s1", "lateral slip velocity of wheel pair 1 along n1 (0 while it sticks)", "1"),
-    ("s2", "lateral slip velocity of wheel pair 2 along n2 (0 while it sticks)", "1"),
+    ("s1", "lateral slip velocity of wheel pair 1 along n1 (0 while it sticks)", "speed"),
+    ("s2", "lateral slip velocity of wheel pair 2 along n2 (0 while it sticks)", "speed"),
     ("hinge_torque", "hinge torque on platform 2 (enforcing phi(t), or the torque control's)",
-     "1"),
-    ("hinge_work", "work done by the hinge torque since t = 0", "1"),
-    ("viscous_dissipation", "energy dissipated by the viscous wheel friction since t = 0", "1"),
-    ("skid_dissipation", "energy dissipated by skidding (Coulomb) since t = 0", "1"),
-    ("path_length", "length of the path of the hinge P since t = 0", "1"),
+     "torque"),
+    ("hinge_work", "work done by the hinge torque since t = 0", "energy"),
+    ("viscous_dissipation", "energy dissipated by the viscous wheel friction since t = 0",
+     "energy"),
+    ("skid_dissipation", "energy dissipated by skidding (Coulomb) since t = 0", "energy"),
+    ("path_length", "length of the path of the hinge P since t = 0", "length"),
 )
 # "kinetic_energy" is registered by trajectory.py (shared with the energy columns)
 for _name, _text, _units in _SKID_COLUMNS:

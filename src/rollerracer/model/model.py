@@ -27,7 +27,8 @@ import numpy as np
 from numpy.typing import ArrayLike
 from scipy.optimize import brentq
 
-from ..control import Control, Fourier, Harmonic
+from ..control import Control, Fourier
+from ..controls import PeriodicControl
 from ..errors import InvalidParameterError, SingularControlError
 from ..params import ReducedParams
 from ..symbolic.structure import DV1_FACTORS
@@ -277,7 +278,8 @@ class Model:
             # phi attains every value between its sampled extremes: a zero there is exact
             sampled = S1_range(c1, c2, *_attained(control, t, phi))
             exact = min_abs == 0.0 and (sampled[0] <= 0.0 <= sampled[1]
-                                        or isinstance(control, Harmonic))
+                                        or getattr(control, "exact_range", lambda: None)()
+                                        is not None)
             what = "vanishes" if exact else "nearly vanishes"
         phi0 = float(control.phi(t0))
         raise SingularControlError(
@@ -288,25 +290,15 @@ class Model:
 
 
 def _ddphi_bound(control: Control) -> float | None:
-    """K with |phi''| <= K everywhere (None: unknown kind of control)."""
-    if isinstance(control, Harmonic):
-        return abs(control.alpha) * control.Omega**2
-    if isinstance(control, Fourier):
-        n = max(len(control.cos), len(control.sin))
-        a = np.zeros(n)
-        b = np.zeros(n)
-        a[: len(control.cos)] = control.cos
-        b[: len(control.sin)] = control.sin
-        w = control.Omega * np.arange(1, n + 1)
-        return float(np.sum(w**2 * np.hypot(a, b)))
-    return None
+    """K with |phi''| <= K everywhere (None: the control does not know one)."""
+    bound = getattr(control, "ddphi_bound", None)
+    return bound() if bound is not None else None
 
 
 def _offsets(control: Control, t: np.ndarray, phi: np.ndarray) -> tuple[float, np.ndarray]:
-    """(centre, phi - centre): the centre is a0 (Fourier), beta (harmonic) or 0."""
-    centre = control.a0 if isinstance(control, Fourier) else \
-        control.beta if isinstance(control, Harmonic) else 0.0
-    return float(centre), np.asarray(phi, dtype=float) - centre
+    """(centre, phi - centre): the centre is the control's mean angle (0 if it has none)."""
+    centre = float(getattr(control, "centre", 0.0))
+    return centre, np.asarray(phi, dtype=float) - centre
 
 
 def S1_range(c1: float, c2: float, centre: float, lo: float, hi: float) -> tuple[float, float]:
@@ -336,8 +328,14 @@ def phi_range(control: Control, c1: float, c2: float, threshold: float, *, t: np
     gets below ``threshold`` (the samples say no, the enclosure maybe), the panels that can
     hold the extremes are halved.  Other controls: the sampled range (not rigorous).
     """
-    if isinstance(control, Harmonic):
-        return control.beta, -abs(control.alpha), abs(control.alpha)
+    exact = getattr(control, "exact_range", None)
+    if exact is not None and exact() is not None:
+        return exact()
+    if not isinstance(control, PeriodicControl) and getattr(control, "phi_bounds", None):
+        bounds = control.phi_bounds()  # not periodic: one span of samples decides nothing
+        if bounds is not None:
+            centre = float(getattr(control, "centre", 0.0))
+            return centre, bounds[0] - centre, bounds[1] - centre
     centre, off = _offsets(control, t, phi)
     if bound is None:
         return centre, float(off.min()), float(off.max())

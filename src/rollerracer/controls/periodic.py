@@ -1,0 +1,267 @@
+"""The periodic prescribed angles: the paper's harmonic gait, Fourier series, and a hold.
+
+* :class:`Harmonic` -- φ(t) = α sin Ωt + β, the control of every figure of the paper;
+* :class:`Fourier` -- any finite Fourier series with base frequency Ω;
+* :class:`Hold` -- a constant angle (a segment of a schedule that keeps the hinge still).
+
+A harmonic gait is the Fourier series a0 = β, sin = (α,): :meth:`Harmonic.fourier` is the one
+place that says so; the grid engine, the optimiser and the shift of a gait in time use it.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+from .._validate import finite_float, positive
+from ..errors import InvalidParameterError
+from .base import PeriodicControl, register_control
+
+__all__ = ["Harmonic", "Fourier", "Hold"]
+
+
+def _coefficients(name: str, values: Any) -> tuple[float, ...]:
+    if isinstance(values, str | bytes) or not hasattr(values, "__iter__"):
+        raise InvalidParameterError(f"{name} must be a sequence of numbers, got {values!r}")
+    return tuple(finite_float(f"{name}[{i}]", v) for i, v in enumerate(values))
+
+
+@register_control
+@dataclass(frozen=True)
+class Harmonic(PeriodicControl):
+    """φ(t) = alpha sin(Omega t) + beta, the control used for every figure of the paper.
+
+    Attributes:
+        alpha: amplitude (any finite value; 0 gives the constant angle beta).
+        Omega: angular frequency (> 0); the period is 2π/Omega.
+        beta: mean angle.
+    """
+
+    kind = "harmonic"
+
+    alpha: float
+    Omega: float
+    beta: float = 0.0
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "alpha", finite_float("alpha", self.alpha))
+        object.__setattr__(self, "Omega", positive("Omega", self.Omega))
+        object.__setattr__(self, "beta", finite_float("beta", self.beta))
+
+    @property
+    def period(self) -> float:
+        """The period T = 2π/Omega."""
+        return 2.0 * math.pi / self.Omega
+
+    def phi(self, t: ArrayLike) -> np.ndarray:
+        """φ(t)."""
+        t = np.asarray(t, dtype=float)
+        return self.alpha * np.sin(self.Omega * t) + self.beta
+
+    def dphi(self, t: ArrayLike) -> np.ndarray:
+        """φ'(t) = alpha Omega cos(Omega t)."""
+        t = np.asarray(t, dtype=float)
+        return self.alpha * self.Omega * np.cos(self.Omega * t)
+
+    def ddphi(self, t: ArrayLike) -> np.ndarray:
+        """φ''(t) = -alpha Omega**2 sin(Omega t)."""
+        t = np.asarray(t, dtype=float)
+        return -self.alpha * self.Omega**2 * np.sin(self.Omega * t)
+
+    @property
+    def centre(self) -> float:
+        """The mean angle beta."""
+        return self.beta
+
+    def exact_range(self) -> tuple[float, float, float]:
+        """φ attains exactly [beta - |alpha|, beta + |alpha|]."""
+        return self.beta, -abs(self.alpha), abs(self.alpha)
+
+    def phi_bounds(self) -> tuple[float, float]:
+        """[beta - |alpha|, beta + |alpha|] (exact)."""
+        return self.beta - abs(self.alpha), self.beta + abs(self.alpha)
+
+    def dphi_bound(self) -> float:
+        """|alpha| Omega."""
+        return abs(self.alpha) * self.Omega
+
+    def ddphi_bound(self) -> float:
+        """|alpha| Omega**2."""
+        return abs(self.alpha) * self.Omega**2
+
+    def fourier(self) -> Fourier:
+        """The same φ as a Fourier series: a0 = beta, sin = (alpha,)."""
+        return Fourier(Omega=self.Omega, a0=self.beta, sin=(self.alpha,))
+
+    def shifted(self, offset: float) -> Fourier:
+        """φ(t + offset), exactly, as a Fourier series."""
+        return self.fourier().shifted(offset)
+
+
+@register_control
+@dataclass(frozen=True)
+class Fourier(PeriodicControl):
+    """A finite Fourier series with base frequency Omega.
+
+    φ(t) = a0 + Σ_{n>=1} (cos[n-1] cos(nΩt) + sin[n-1] sin(nΩt)).
+
+    Attributes:
+        Omega: base angular frequency (> 0); the period is 2π/Omega.
+        a0: constant term (the mean angle).
+        cos, sin: coefficients of cos(nΩt) and sin(nΩt), n = 1, 2, ...; stored as tuples of
+            floats, possibly of different lengths.
+    """
+
+    kind = "fourier"
+
+    Omega: float
+    a0: float = 0.0
+    cos: tuple[float, ...] = ()
+    sin: tuple[float, ...] = ()
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "Omega", positive("Omega", self.Omega))
+        object.__setattr__(self, "a0", finite_float("a0", self.a0))
+        object.__setattr__(self, "cos", _coefficients("cos", self.cos))
+        object.__setattr__(self, "sin", _coefficients("sin", self.sin))
+
+    @property
+    def period(self) -> float:
+        """The period T = 2π/Omega."""
+        return 2.0 * math.pi / self.Omega
+
+    @property
+    def harmonics(self) -> int:
+        """The number of harmonics N (the longer of ``cos`` and ``sin``)."""
+        return max(len(self.cos), len(self.sin))
+
+    def coefficient_arrays(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(a, b, w): the cos and sin coefficients padded to N, and the frequencies nΩ."""
+        n = self.harmonics
+        a = np.zeros(n)
+        b = np.zeros(n)
+        a[: len(self.cos)] = self.cos
+        b[: len(self.sin)] = self.sin
+        return a, b, self.Omega * np.arange(1, n + 1)
+
+    def _terms(self, t: ArrayLike) -> tuple[np.ndarray, ...]:
+        """(cos nΩt, sin nΩt, a_n, b_n, nΩ) for the harmonics n = 1..N."""
+        t = np.asarray(t, dtype=float)
+        a, b, w = self.coefficient_arrays()
+        arg = np.multiply.outer(t, w)
+        return np.cos(arg), np.sin(arg), a, b, w
+
+    def phi(self, t: ArrayLike) -> np.ndarray:
+        """φ(t)."""
+        c, s, a, b, _ = self._terms(t)
+        return self.a0 + c @ a + s @ b
+
+    def dphi(self, t: ArrayLike) -> np.ndarray:
+        """φ'(t) = Σ nΩ (sin[n-1] cos nΩt - cos[n-1] sin nΩt)."""
+        c, s, a, b, w = self._terms(t)
+        return c @ (w * b) - s @ (w * a)
+
+    def ddphi(self, t: ArrayLike) -> np.ndarray:
+        """φ''(t) = -Σ (nΩ)**2 (cos[n-1] cos nΩt + sin[n-1] sin nΩt)."""
+        c, s, a, b, w = self._terms(t)
+        return -(c @ (w**2 * a) + s @ (w**2 * b))
+
+    @property
+    def centre(self) -> float:
+        """The mean angle a0."""
+        return self.a0
+
+    def dphi_bound(self) -> float:
+        """Σ nΩ sqrt(a_n² + b_n²)."""
+        a, b, w = self.coefficient_arrays()
+        return float(np.sum(w * np.hypot(a, b)))
+
+    def ddphi_bound(self) -> float:
+        """Σ (nΩ)² sqrt(a_n² + b_n²)."""
+        a, b, w = self.coefficient_arrays()
+        return float(np.sum(w**2 * np.hypot(a, b)))
+
+    def phi_bounds(self, samples: int = 4096) -> tuple[float, float]:
+        """A rigorous enclosure of the range of φ: the extremes of ``samples`` values over a
+        period widened by K h²/8 (K the bound of |φ''|, h the spacing), the most φ can pass
+        a sampled value between two samples."""
+        t = np.linspace(0.0, self.period, samples + 1)
+        phi = self.phi(t)
+        slack = self.ddphi_bound() * (self.period / samples) ** 2 / 8.0
+        return float(phi.min() - slack), float(phi.max() + slack)
+
+    def fourier(self) -> Fourier:
+        """Itself."""
+        return self
+
+    def shifted(self, offset: float) -> Fourier:
+        """φ(t + offset), exactly: each harmonic's (a_n, b_n) rotated by nΩ offset."""
+        a, b, w = self.coefficient_arrays()
+        c, s = np.cos(w * offset), np.sin(w * offset)
+        return Fourier(Omega=self.Omega, a0=self.a0, cos=tuple(a * c + b * s),
+                       sin=tuple(b * c - a * s))  # fmt: skip
+
+
+@register_control
+@dataclass(frozen=True)
+class Hold(PeriodicControl):
+    """φ(t) = angle: the hinge held still (periodic with any period; ``period`` is nominal).
+
+    Attributes:
+        angle: the held angle.
+        period: a nominal time scale (> 0; default 1): the engines' step scale.
+    """
+
+    kind = "hold"
+
+    angle: float = 0.0
+    period: float = 1.0  # type: ignore[assignment]
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "angle", finite_float("angle", self.angle))
+        object.__setattr__(self, "period", positive("period", self.period))
+
+    def phi(self, t: ArrayLike) -> np.ndarray:
+        """The held angle, at every t."""
+        return np.full(np.shape(t), self.angle)
+
+    def dphi(self, t: ArrayLike) -> np.ndarray:
+        """0."""
+        return np.zeros(np.shape(t))
+
+    def ddphi(self, t: ArrayLike) -> np.ndarray:
+        """0."""
+        return np.zeros(np.shape(t))
+
+    @property
+    def centre(self) -> float:
+        """The held angle."""
+        return self.angle
+
+    def exact_range(self) -> tuple[float, float, float]:
+        """The single value ``angle``."""
+        return self.angle, 0.0, 0.0
+
+    def phi_bounds(self) -> tuple[float, float]:
+        """(angle, angle)."""
+        return self.angle, self.angle
+
+    def dphi_bound(self) -> float:
+        """0."""
+        return 0.0
+
+    def ddphi_bound(self) -> float:
+        """0."""
+        return 0.0
+
+    def fourier(self) -> Fourier:
+        """The constant series a0 = angle (base frequency 2π/period)."""
+        return Fourier(Omega=2.0 * math.pi / self.period, a0=self.angle)
+
+    def shifted(self, offset: float) -> Hold:
+        """Itself (a constant does not change with time)."""
+        return self

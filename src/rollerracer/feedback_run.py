@@ -1,0 +1,123 @@
+"""The run of a feedback control: integrate from decision to decision, record each decision.
+
+Between two decisions the gait is known, so any engine integrates that piece; at a decision
+the policy reads the state at the end of the piece and picks the next gait. The control of
+every piece is the *realised* schedule so far (the gaits chosen, each from the instant it was
+chosen, blended in), so the pieces join into the run of one
+:class:`~rollerracer.controls.Schedule`, which the trajectory carries as its control: replaying
+it without the policy gives the same run (a test checks this).
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+from .controls import Decision, Feedback, Measurement, Schedule, Segment
+from .errors import BudgetError
+from .scenario import Scenario
+from .state import State
+from .trajectory import Trajectory
+
+__all__ = ["run_feedback", "concatenate", "CUMULATIVE_COLUMNS"]
+
+#: columns that accumulate from the start of a run (a later piece adds the earlier's end)
+CUMULATIVE_COLUMNS: frozenset[str] = frozenset({
+    "work", "dissipated", "hinge_work", "viscous_dissipation", "skid_dissipation",
+    "path_length", "phi11", "phi12", "phi21", "phi22",
+})  # fmt: skip
+
+
+def _schedule(gaits: list[Any], starts: list[float], blends: list[float | None],
+              end: float) -> Schedule:
+    """The schedule of ``gaits`` started at ``starts`` (the last one running to ``end``)."""
+    bounds = [*starts[1:], end]
+    segments = [Segment(g, duration=b - s, blend=bl)
+                for g, s, b, bl in zip(gaits, starts, bounds, blends, strict=True)]  # fmt: skip
+    return Schedule(tuple(segments))
+
+
+def _measure(trajectory: Trajectory, gait: Any, decisions: int) -> Measurement:
+    row = {name: float(trajectory[name][-1])
+           for name in ("t", "v1", "psi", "x", "y", "phi", "dphi", "omega")}  # fmt: skip
+    return Measurement(**row, gait=gait, decisions=decisions)
+
+
+def run_feedback(scenario: Scenario, times: np.ndarray, engine: Any,
+                 engine_options: dict[str, Any]) -> Trajectory:
+    """The run of a scenario whose control is a :class:`~rollerracer.controls.Feedback`."""
+    from .simulation import _run_segment
+
+    feedback: Feedback = scenario.control
+    t, t_end = scenario.t0, scenario.t_end
+    gaits, starts, blends = [feedback.initial], [0.0], [None]
+    decisions: list[Decision] = []
+    state = scenario.state
+    pieces: list[Trajectory] = []
+    while True:
+        gait = gaits[-1]
+        t_next = min(t + feedback.interval(gait), t_end)
+        # the open segment runs at least one interval, so its blend fits whatever comes next
+        end = max(t_next, starts[-1] + feedback.interval(gait))
+        control = _schedule(gaits, starts, blends, end)
+        inside = times[(times > t) & (times < t_next)]
+        piece_times = np.concatenate([[t], inside, [t_next]])
+        piece = _run_segment(scenario, control, state, piece_times, engine, engine_options, t)
+        pieces.append(piece)
+        if t_next >= t_end:
+            break
+        if len(decisions) >= feedback.max_decisions:
+            raise BudgetError(
+                f"the feedback run needs more than max_decisions = {feedback.max_decisions} "
+                f"decisions before t_end = {t_end:g} (the next at t = {t_next:.6g})",
+                option="max_decisions",
+            )
+        measurement = _measure(piece, gait, len(decisions))
+        choice = feedback.check_choice(feedback.policy(measurement), t_next)
+        decisions.append(Decision(t_next, measurement, choice))
+        if choice is not None and choice != gait:
+            blend = feedback.blend if feedback.blend is not None else \
+                0.5 * min(feedback.interval(choice), float(choice.period))
+            gaits.append(choice)
+            starts.append(t_next)
+            blends.append(blend)
+        state = State(v1=measurement.v1, psi=measurement.psi, x=measurement.x, y=measurement.y)
+        t = t_next
+    realised = _schedule(gaits, starts, blends, max(t_end, starts[-1] + feedback.interval(
+        gaits[-1])))
+    joined = concatenate(pieces, control=realised)
+    keep = np.isin(joined.t, times)
+    columns = {name: joined[name][keep] for name in joined.columns}
+    info = {**joined.info, "decisions": len(decisions), "policy":
+            getattr(feedback.policy, "__name__", repr(feedback.policy))}  # fmt: skip
+    result = _rebuild(joined, columns, info)
+    return result.replace(info={**result.info, "unit_system": scenario.units,
+                                "provenance": scenario.label})  # fmt: skip
+
+
+def concatenate(pieces: list[Trajectory], control: Any) -> Trajectory:
+    """One trajectory from consecutive pieces (each starting where the previous ended): the
+    shared boundary rows once, cumulative columns carried on across the joins."""
+    first = pieces[0]
+    names = [n for n in first.columns if all(n in p.columns for p in pieces)]
+    columns: dict[str, list[np.ndarray]] = {n: [np.asarray(first[n])] for n in names}
+    for piece in pieces[1:]:
+        for name in names:
+            values = np.asarray(piece[name])[1:]
+            if name in CUMULATIVE_COLUMNS:
+                values = values - piece[name][0] + columns[name][-1][-1]
+            columns[name].append(values)
+    joined = {n: np.concatenate(v) for n, v in columns.items()}
+    nfev = sum(p.nfev for p in pieces)
+    info = dict(first.info)
+    return Trajectory(params=first.params, control=control, engine=first.engine,
+                      method=first.method, rtol=first.rtol, atol=first.atol, nfev=nfev,
+                      info=info, **joined)  # fmt: skip
+
+
+def _rebuild(template: Trajectory, columns: dict[str, np.ndarray],
+             info: dict[str, Any]) -> Trajectory:
+    return Trajectory(params=template.params, control=template.control, engine=template.engine,
+                      method=template.method, rtol=template.rtol, atol=template.atol,
+                      nfev=template.nfev, info=info, **columns)  # fmt: skip

@@ -1,0 +1,60 @@
+"""Feedback: decisions at the chosen instants, recorded; the realised schedule replays the run."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+import rollerracer as rr
+from rollerracer.controls import Feedback, Harmonic, Hold, Schedule
+from rollerracer.scenario import Scenario
+
+GAIT = Harmonic(alpha=1 / 3, Omega=1.0, beta=np.pi / 2)
+
+
+def _scenario(control, t_end=60.0):
+    return Scenario(vehicle=rr.preset("fig9").params, control=control, t_end=t_end)
+
+
+def test_a_policy_that_keeps_the_gait_is_the_plain_run():
+    seen = []
+
+    def keep(m):
+        seen.append(m.t)
+        return None
+
+    fb = _scenario(Feedback(keep, GAIT))
+    plain = rr.simulate(_scenario(GAIT), engine="ode", rtol=1e-11, atol=1e-12)
+    run = rr.simulate(fb, engine="ode", rtol=1e-11, atol=1e-12)
+    assert seen == pytest.approx([2 * np.pi * k for k in range(1, 10)])  # once a period
+    assert run.info["decisions"] == 9
+    assert np.allclose(run.v1, plain.v1, atol=1e-8) and np.allclose(run.x, plain.x, atol=1e-7)
+
+
+def test_the_realised_schedule_replays_the_feedback_run():
+    """A bang-bang speed governor: hold the hinge above a speed, walk below it. The run with
+    the policy and one run of its realised schedule (no policy, one integration) agree."""
+    walk, rest = GAIT, Hold(np.pi / 2, period=2 * np.pi)
+
+    def governor(m):
+        return rest if m.v1 > 0.5 else walk
+
+    run = rr.simulate(_scenario(Feedback(governor, walk, every=2.0)), engine="ode",
+                      rtol=1e-11, atol=1e-12)  # fmt: skip
+    realised = run.control
+    assert isinstance(realised, Schedule) and len(realised.segments) > 2
+    replay = rr.simulate(_scenario(realised), engine="ode", rtol=1e-11, atol=1e-12)
+    # the replay integrates straight through the blends' C2 joins (the third derivative of phi
+    # jumps there), the feedback run restarts at each decision: they agree to the solver's
+    # error at such a kink
+    assert np.allclose(run.v1, replay.v1, atol=2e-6)
+    assert np.allclose(run.x, replay.x, atol=2e-5) and np.allclose(run.y, replay.y, atol=2e-5)
+    # the governor holds the speed near its threshold instead of the attractor's 0.8
+    assert run.v1[run.t > 30].max() < 0.6
+
+
+def test_a_bad_choice_and_the_decision_budget():
+    with pytest.raises(rr.InvalidParameterError, match="must return an angle control"):
+        rr.simulate(_scenario(Feedback(lambda m: 3.0, GAIT)))
+    with pytest.raises(rr.BudgetError, match="max_decisions = 3"):
+        rr.simulate(_scenario(Feedback(lambda m: None, GAIT, max_decisions=3)))
