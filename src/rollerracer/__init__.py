@@ -6,8 +6,8 @@ Racer with Periodic Control", Regular and Chaotic Dynamics 23 (2018) 983-994.
 Typical use::
 
     import rollerracer as rr
-    p = rr.preset("fig5")
-    traj = rr.simulate(p.params, p.control, p.t_end, p.state)
+    scenario = rr.preset("fig5").scenario      # one problem value
+    traj = rr.simulate(scenario)
 
 The public names are re-exported here; every module of the package has a name distinct from
 them (``rr.simulate`` is the function, :mod:`rollerracer.simulation` its module).
@@ -15,7 +15,7 @@ them (``rr.simulate`` is the function, :mod:`rollerracer.simulation` its module)
 
 from __future__ import annotations
 
-from . import errors
+from . import controls, errors, units
 from ._version import __version__
 from .control import Control, Fourier, Harmonic
 from .engines import ODE, Engine, Periodic, Problem, engine_names, register_engine
@@ -31,6 +31,7 @@ from .errors import (
 from .model import Model, PeriodMap, period_map
 from .params import PhysicalParams, ReducedParams
 from .presets import Preset, preset, preset_names
+from .scenario import Provenance, Scenario
 from .simulation import simulate
 from .state import State
 from .trajectory import Trajectory
@@ -38,6 +39,10 @@ from .trajectory import Trajectory
 __all__ = [
     "__version__",
     "errors",
+    "controls",
+    "units",
+    "Scenario",
+    "Provenance",
     "RollerRacerError",
     "InvalidParameterError",
     "SingularControlError",

@@ -45,6 +45,7 @@ from ..control import Control, Fourier, Harmonic, control_from_mapping
 from ..errors import ConfigError, InvalidParameterError
 from ..io import INITIAL_KEYS, PARAM_KEYS, load_config
 from ..presets import Preset, preset, preset_names
+from ..state import State
 from .catalogue import Point, Quantity, group, groups, quantity
 
 __all__ = ["Study", "Axis", "Design", "QuantitySpec", "load_study", "loads_study",
@@ -505,16 +506,17 @@ def _build(spec: Mapping[str, Any], base: Preset, where: str) -> Study:
     t_end = _number(t_end, f"{where}: t_end")
     if not t_end > 0:
         raise ConfigError(f"{where}: t_end must be > 0, got {t_end!r}")
-    import dataclasses
 
-    base = dataclasses.replace(base, t_end=t_end)
+    base = base.with_scenario(base.scenario.replace(t_end=t_end))
     if fixed:
         try:
             point, _ = problem_at(base, fixed)
         except InvalidParameterError as exc:
             raise ConfigError(f"{where} [set]: {exc}") from None
-        base = dataclasses.replace(base, params=point.params, control=point.control,
-                                   initial=dict(point.initial), t_end=point.t_end)  # fmt: skip
+        vehicle = point.physical if point.physical is not None else point.params
+        base = base.with_scenario(base.scenario.replace(
+            vehicle=vehicle, control=point.control,
+            state=State.from_initial(point.initial), t_end=point.t_end))  # fmt: skip
     grid_only = all(q.quantity.grid and q.option("engine") == "grid" for q in quantities)
     chunk_size = spec.get("chunk_size", 65536 if grid_only else 64)
     if isinstance(chunk_size, bool) or not isinstance(chunk_size, int) or chunk_size < 1:
