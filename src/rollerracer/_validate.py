@@ -17,7 +17,7 @@ from typing import Any
 
 from .errors import ConfigError, InvalidParameterError
 
-__all__ = ["finite_float", "positive", "non_negative", "check_keys"]
+__all__ = ["finite_float", "positive", "non_negative", "check_keys", "integer_at_least"]
 
 
 def finite_float(name: str, value: Any) -> float:
@@ -63,3 +63,14 @@ def check_keys(keys: Iterable[str], allowed: Iterable[str], what: str, where: st
             f"{prefix}unknown {what} {', '.join(map(repr, unknown))}; "
             f"allowed keys: {', '.join(allowed)}"
         )
+
+
+def integer_at_least(name: str, value: Any, minimum: int,
+                     error: type[Exception] = InvalidParameterError) -> int:
+    """``value`` as an int if it is an integer (not a bool) >= ``minimum``; else ``error``
+    (InvalidParameterError, or ConfigError for a file's key) quoting it."""
+    import numbers
+
+    if isinstance(value, bool) or not isinstance(value, numbers.Integral) or value < minimum:
+        raise error(f"{name} must be an integer >= {minimum}, got {value!r}")
+    return int(value)

@@ -15,26 +15,14 @@ level floor, the hinge stiff in pitch, no load transfer during the motion); the 
 
 from __future__ import annotations
 
-import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Any
 
+from ._validate import finite_float as _finite
 from .errors import InvalidParameterError
 
 __all__ = ["Coulomb"]
-
-
-def _finite(name: str, value: Any) -> float:
-    if isinstance(value, bool):
-        raise InvalidParameterError(f"{name} must be a real number, got {value!r}")
-    try:
-        x = float(value)
-    except (TypeError, ValueError):
-        raise InvalidParameterError(f"{name} must be a real number, got {value!r}") from None
-    if not math.isfinite(x):
-        raise InvalidParameterError(f"{name} must be finite, got {value!r}")
-    return x
 
 
 @dataclass(frozen=True)

@@ -23,7 +23,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike
 
-from ._validate import finite_float
+from ._validate import finite_float, integer_at_least
 from .controls import shift_control
 from .engines import Engine, Problem, choose_engine, make_engine
 from .errors import IntegrationError, InvalidParameterError
@@ -66,8 +66,7 @@ def sample_times(t_end: float, samples: int | None, t_eval: ArrayLike | None,
             )
         return times
     samples = DEFAULT_SAMPLES if samples is None else samples
-    if isinstance(samples, bool) or not isinstance(samples, (int, np.integer)) or samples < 2:
-        raise InvalidParameterError(f"samples must be an integer >= 2, got {samples!r}")
+    samples = integer_at_least("samples", samples, 2)
     if samples > MAX_SAMPLES:
         raise InvalidParameterError(
             f"samples must be at most {MAX_SAMPLES}, got {samples!r}"

@@ -60,6 +60,7 @@ from typing import Any, NamedTuple
 
 import numpy as np
 
+from .._validate import integer_at_least
 from ..control import Control, Fourier, Harmonic
 from ..errors import InvalidParameterError
 from ..model import PARAMETER_ORDER, Model, kinematics
@@ -324,12 +325,18 @@ class GridControl:
         for start in range(0, sub.Omega.shape[0], step):
             rows = slice(start, start + step)
             phi = _fourier_values(sub.a0[rows], sub.cos[rows], sub.sin[rows], theta)[0]
-            flat_lo[rows] = phi.min(axis=1)
-            flat_hi[rows] = phi.max(axis=1)
+            # rigorous, as Fourier.phi_bounds: between two samples phi passes the larger one by
+            # at most K h^2 / 8, K = sum k^2 |c_k| bounding |d^2 phi / d theta^2|
+            k = np.arange(1, sub.cos.shape[-1] + 1)
+            bound = np.hypot(sub.cos[rows], sub.sin[rows]) @ (k**2)
+            slack = bound * (2.0 * np.pi / _RANGE_SAMPLES) ** 2 / 8.0
+            flat_lo[rows] = phi.min(axis=1) - slack
+            flat_hi[rows] = phi.max(axis=1) + slack
         return lo, hi
 
 
-#: samples of one period for the range of phi of a Fourier control (as Model.check_control)
+#: samples of one period for the rigorous range of phi of a Fourier control (as
+#: Fourier.phi_bounds)
 _RANGE_SAMPLES = 4096
 
 
@@ -345,9 +352,11 @@ def _fourier_values(a0, cos, sin, theta):
 
 
 def _control_phi_range(control: Control) -> tuple[float, float]:
-    """(min phi, max phi) of one control: closed form if harmonic, else 4096 samples."""
-    if isinstance(control, Harmonic):
-        return control.beta - abs(control.alpha), control.beta + abs(control.alpha)
+    """(min phi, max phi) of one control: its own rigorous bounds (exact for a harmonic one),
+    else the extremes of 4096 samples (a duck-typed control that gives none)."""
+    bounds = getattr(control, "phi_bounds", None)
+    if bounds is not None and bounds() is not None:
+        return bounds()
     t = np.linspace(0.0, float(control.period), _RANGE_SAMPLES + 1)
     phi = control.phi(t)
     return float(phi.min()), float(phi.max())
@@ -465,8 +474,7 @@ def grid_quantities(
     adaptive = nodes is None
     if adaptive:
         nodes = _START_NODES
-    if isinstance(nodes, bool) or not isinstance(nodes, int | np.integer) or nodes < 16 \
-            or nodes % 2:
+    if integer_at_least("nodes", nodes, 16) % 2:
         raise InvalidParameterError(f"nodes must be an even integer >= 16, got {nodes!r}")
     controls = None
     if isinstance(params, ReducedParams):

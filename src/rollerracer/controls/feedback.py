@@ -18,7 +18,7 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
-from .._validate import positive
+from .._validate import integer_at_least, positive
 from ..errors import InvalidParameterError
 from .base import AngleControl, ControlBase
 
@@ -101,9 +101,8 @@ class Feedback(ControlBase):
             object.__setattr__(self, "every", positive("every", self.every))
         if self.blend is not None:
             object.__setattr__(self, "blend", positive("blend", self.blend))
-        count = self.max_decisions
-        if isinstance(count, bool) or not isinstance(count, int) or count < 1:
-            raise InvalidParameterError(f"max_decisions must be an integer >= 1, got {count!r}")
+        object.__setattr__(self, "max_decisions",
+                           integer_at_least("max_decisions", self.max_decisions, 1))
 
     @property
     def period(self) -> float:
