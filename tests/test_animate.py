@@ -130,31 +130,19 @@ def test_one_palette_for_every_gif_frame(tmp_path):
     assert corners == {(255, 255, 255)}  # the white background stays exactly white
 
 
-def test_progress_without_a_terminal_is_a_few_lines(tmp_path, traj, capsys):
+def test_progress_without_a_terminal_is_one_line_per_frame(tmp_path, traj, capsys):
+    # capsys's stderr is no terminal: plain lines, the total (4 fps * 4 s) known from the first
     anim.animate(traj, tmp_path / "run.gif", fps=4, duration=4.0, progress=True, size_px=64)
     err = capsys.readouterr().err
     lines = err.splitlines()
-    assert 1 <= len(lines) <= len(anim.LOG_FRACTIONS) and "\r" not in err
-    assert lines[-1].endswith("16/16 frames (100%)")
+    assert len(lines) == 16 and "\r" not in err
+    assert [line.split()[2] for line in lines] == [f"{i}/16" for i in range(1, 17)]
+    assert lines[0].startswith("animating run.gif: 1/16 frame done")
 
 
-def test_progress_on_a_terminal_is_a_bar():
-    import io
-
-    class Tty(io.StringIO):
-        def isatty(self):
-            return True
-
-    stream = Tty()
-    bar = anim._Progress(3, "x.gif", True, stream)
-    for _ in range(3):
-        bar.update()
-    bar.close()
-    assert bar.bar is not None and "\r" in stream.getvalue()
-    quiet = io.StringIO()
-    off = anim._Progress(3, "x.gif", False, quiet)
-    off.update()
-    assert quiet.getvalue() == ""
+def test_no_progress_writes_nothing(tmp_path, traj, capsys):
+    anim.animate(traj, tmp_path / "run.gif", fps=2, duration=1.0, progress=False, size_px=64)
+    assert capsys.readouterr().err == ""
 
 
 @pytest.mark.parametrize("span", [0.5, 3.0, 7.9, 8.1, 40.0, 500.0])

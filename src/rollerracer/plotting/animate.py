@@ -17,13 +17,12 @@ frequent colours of the first, middle and last frames, and every frame is mapped
 dithering) and written with it as the file's only colour table, so a colour never changes
 from one frame to the next.
 
-Progress goes to stderr: a tqdm bar on a terminal; otherwise (a log file, CI) a few plain
-lines (at 25, 50, 75 and 100 %), so logs are not flooded with carriage returns.
+Progress goes to stderr (:mod:`rollerracer.progress`): a tqdm bar on a terminal; otherwise (a
+log file, CI) one plain line per frame written, never carriage returns.
 """
 
 from __future__ import annotations
 
-import sys
 import textwrap
 from dataclasses import dataclass
 from pathlib import Path
@@ -34,6 +33,7 @@ import numpy as np
 from ..errors import InvalidParameterError, OutputError, RollerRacerError
 from ..geometry import points
 from ..io import atomic_path, check_writable
+from ..progress import Progress
 from .figures import STYLE
 
 if TYPE_CHECKING:
@@ -66,8 +66,6 @@ MAX_TRAIL_POINTS = 20_000
 FRAME_INCHES = 4.8
 #: Colours of the shared GIF palette (a GIF allows 256).
 GIF_COLOURS = 256
-#: Fractions of the frames after which a plain progress line is written (no terminal).
-LOG_FRACTIONS = (0.25, 0.5, 0.75, 1.0)
 
 
 class VideoBackendError(RollerRacerError, ImportError):
@@ -142,37 +140,6 @@ class _View:
         return cx - self.half, cx + self.half, cy - self.half, cy + self.half
 
 
-class _Progress:
-    """A tqdm bar on a terminal; a few plain lines on stderr otherwise; nothing if disabled."""
-
-    def __init__(self, total: int, name: str, enabled: bool, stream=None) -> None:
-        self.total, self.name, self.count = total, name, 0
-        self.stream = sys.stderr if stream is None else stream
-        self.bar = None
-        self.marks = [max(1, round(f * total)) for f in LOG_FRACTIONS] if enabled else []
-        isatty = getattr(self.stream, "isatty", None)
-        if enabled and isatty is not None and isatty():
-            from tqdm import tqdm
-
-            self.bar = tqdm(total=total, desc=f"animating {name}", unit="frame",
-                            file=self.stream, leave=False)  # fmt: skip
-            self.marks = []
-
-    def update(self) -> None:
-        self.count += 1
-        if self.bar is not None:
-            self.bar.update()
-        elif self.marks and self.count >= self.marks[0]:
-            while self.marks and self.count >= self.marks[0]:
-                self.marks.pop(0)
-            print(f"animating {self.name}: {self.count}/{self.total} frames "
-                  f"({100 * self.count // self.total}%)", file=self.stream, flush=True)
-
-    def close(self) -> None:
-        if self.bar is not None:
-            self.bar.close()
-
-
 def animate(
     traj: Trajectory,
     out: str | Path,
@@ -190,7 +157,7 @@ def animate(
         out: destination file; the type follows the suffix.
         fps: frames per second of the animation.
         duration: length of the animation in seconds (the whole run is shown in that time).
-        progress: report progress on stderr (a bar on a terminal, else a few lines).
+        progress: report progress on stderr (a bar on a terminal, else a line per frame).
         size_px: width and height of a frame in pixels (a multiple of 16 suits MP4).
         title: a line of text above the view (e.g. the preset).
 
@@ -262,7 +229,8 @@ def animate(
         canvas.draw()
         return np.asarray(canvas.buffer_rgba())[..., :3].copy()
 
-    bar = _Progress(len(times), out.name, progress)
+    bar = Progress(f"animating {out.name}", len(times), enabled=progress, unit="frame",
+                   leave=False)  # fmt: skip
     try:
         with atomic_path(out) as tmp:
             if suffix == ".gif":

@@ -19,6 +19,7 @@ from pathlib import Path
 
 import numpy as np
 
+from ..progress import Progress
 from .catalogue import ERROR_CODES
 from .compute import compute_chunk
 from .spec import Study
@@ -130,8 +131,6 @@ def _errors(out: Path) -> dict[str, int]:
     return {names.get(c, str(c)): n for c, n in sorted(codes.items()) if c != 0}
 
 
-def _progress(total: int, initial: int, enabled: bool):
-    from tqdm import tqdm
-
-    return tqdm(total=total, initial=initial, unit="chunk", disable=not enabled,
-                desc="sweep", dynamic_ncols=True)  # fmt: skip
+def _progress(total: int, initial: int, enabled: bool) -> Progress:
+    """A bar on a terminal, one line per committed chunk elsewhere (:mod:`rollerracer.progress`)."""
+    return Progress("sweep", total, enabled=enabled, unit="chunk", initial=initial)
