@@ -14,7 +14,13 @@ Resumable: ``out_dir/manifest.json`` records the inputs of every panel (preset, 
 tolerances, formats, the readings measured on it, the library version) and the numbers
 measured, the inputs and results of the search, and the inputs and numbers of the "beyond the
 paper" figures; what is unchanged is not recomputed unless
-``force=True``. Progress goes to stderr; every file is written atomically.
+``force=True``. Every file is written atomically.
+
+Progress goes to stderr (:class:`rollerracer.progress.Progress`): the jobs are planned before
+the first one ends -- every panel, the animation and the figures beyond the paper that are not
+up to date, and one job per figure whose search may be needed (its search and the runs of its
+identified misprint; a figure found to agree with the print counts as done at once) -- so the
+total is known from the start: a bar on a terminal, one line per finished job elsewhere.
 """
 
 from __future__ import annotations
@@ -23,7 +29,7 @@ import dataclasses
 import hashlib
 import json
 import os
-import sys
+import time
 from collections.abc import Mapping, Sequence
 from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 from dataclasses import dataclass, field
@@ -39,6 +45,7 @@ from ..io import atomic_open, atomic_path
 from ..plotting.animate import animate
 from ..plotting.figures import paper_panel
 from ..presets import preset
+from ..progress import Progress
 from ..simulation import simulate
 from .beyond import FIGURES as BEYOND_FIGURES
 from .beyond import beyond_blocks, beyond_files, beyond_inputs, beyond_job
@@ -126,11 +133,6 @@ def _analysis(problem) -> dict[str, Any]:
             "v1_mean", "v1_min", "v1_max", "convergence_time", "circle_radius",
             "circle_centre")  # fmt: skip
     return {k: result[k] for k in keep if result.get(k) is not None}
-
-
-def _log(progress: bool, message: str) -> None:
-    if progress:
-        print(f"rollerracer reproduce: {message}", file=sys.stderr, flush=True)
 
 
 def _hash(data: Any) -> str:
@@ -245,11 +247,12 @@ def reproduce(
     readings = load_readings() if readings is None else tuple(readings)
     mode = "none" if not checks else search
     jobs = min(2, os.cpu_count() or 1) if jobs is None else jobs
-    with _Tasks(jobs, progress) as tasks:
-        run = _Run(out_dir, names, formats, readings, mode, force, progress, tasks)
+    with _Tasks(jobs) as tasks:
+        run = _Run(out_dir, names, formats, readings, mode, force, tasks)
         run.start(animation, beyond)
-        while tasks.pending:
-            run.handle(*tasks.next_done())
+        with Progress("reproduce", run.planned(), enabled=progress) as run.bar:
+            while tasks.pending:
+                run.finish(*tasks.next_done())
     comparisons = tuple(compare([r for r in readings if r.figure in names], run.values()))
     results = tuple(run.results[g.name] for g in GROUPS if g.name in run.results)
     corrected = run.corrected(results)
@@ -272,49 +275,50 @@ def reproduce(
     )  # fmt: skip
 
 
+def _timed(func: Any, *args: Any) -> tuple[Any, float]:
+    """``func(*args)`` and the seconds it took (in the worker)."""
+    start = time.perf_counter()
+    value = func(*args)
+    return value, time.perf_counter() - start
+
+
 class _Tasks:
-    """Jobs on ``jobs`` worker processes (or in this process for one), collected as they end."""
+    """Jobs on ``jobs`` worker processes (or in this process for one, each run when its
+    result is asked for), collected as they end with the seconds each took."""
 
-    def __init__(self, jobs: int, progress: bool) -> None:
-        from tqdm import tqdm
-
+    def __init__(self, jobs: int) -> None:
         self.pool = ProcessPoolExecutor(max_workers=jobs) if jobs > 1 else None
         self.pending: dict[Any, tuple] = {}
-        self.serial: list[tuple[tuple, Any]] = []
-        self.bar = tqdm(total=0, desc="reproduce", unit="job", file=sys.stderr,
-                        disable=not progress)  # fmt: skip
+        self.serial: list[tuple[tuple, Any, tuple]] = []
 
     def __enter__(self) -> Self:
         return self
 
     def __exit__(self, *exc: object) -> None:
-        self.bar.close()
         if self.pool is not None:
             self.pool.shutdown(cancel_futures=True)
 
     def submit(self, key: tuple, func: Any, *args: Any) -> None:
         """Start ``func(*args)``; its result comes back from :meth:`next_done` with ``key``."""
-        self.bar.total += 1
-        self.bar.refresh()
-        if self.pool is None:  # run now, hand back in order
-            self.serial.append((key, func(*args)))
+        if self.pool is None:  # run when asked for, in order
+            self.serial.append((key, func, args))
             self.pending[key] = key
         else:
-            self.pending[self.pool.submit(func, *args)] = key
+            self.pending[self.pool.submit(_timed, func, *args)] = key
 
-    def next_done(self) -> tuple[tuple, Any]:
-        """The key and result of a finished job (an error of the job is raised here)."""
+    def next_done(self) -> tuple[tuple, Any, float]:
+        """The key, result and seconds of a finished job (an error of the job is raised
+        here)."""
         if self.pool is None:
-            key, value = self.serial.pop(0)
+            key, func, args = self.serial.pop(0)
             del self.pending[key]
+            value, seconds = _timed(func, *args)
         else:
             finished, _ = wait(self.pending, return_when=FIRST_COMPLETED)
             future = next(iter(finished))
             key = self.pending.pop(future)
-            value = future.result()
-        self.bar.set_postfix_str(" ".join(map(str, key[:2])))
-        self.bar.update()
-        return key, value
+            value, seconds = future.result()
+        return key, value, seconds
 
 
 def _panel_job(name: str, formats: Sequence[str], readings: Sequence[Reading],
@@ -363,11 +367,21 @@ class _Run:
     search is submitted as soon as its panels are measured and one of its readings disagrees;
     the identified misprint of a search is run again as soon as the search ends. The manifest
     is saved after every finished job, so an interrupted run resumes where it stopped.
+
+    Progress counts one job per submitted panel, animation and beyond figure, and one per
+    figure whose search may be needed (:meth:`planned`); the search and misprint runs of a
+    figure are one job, done when the last of them ends.
     """
 
-    def __init__(self, out_dir, names, formats, readings, mode, force, progress, tasks) -> None:
+    def __init__(self, out_dir, names, formats, readings, mode, force, tasks) -> None:
         self.out_dir, self.names, self.formats, self.readings = out_dir, names, formats, readings
-        self.mode, self.force, self.progress, self.tasks = mode, force, progress, tasks
+        self.mode, self.force, self.tasks = mode, force, tasks
+        self.bar: Progress | None = None
+        #: the figure each search or misprint task belongs to
+        self.owner: dict[tuple, str] = {}
+        #: figures with tasks running: tasks still out, seconds of those done
+        self.open: dict[str, list] = {}
+        self.alone = 0
         self.manifest = _load_manifest(out_dir)
         for section in ("panels", "search", "corrected", "beyond"):
             self.manifest.setdefault(section, {})
@@ -388,15 +402,14 @@ class _Run:
                 self.skipped.append(name)
                 self.measured.add(name)
             else:
-                self.tasks.submit(("panel", name, inputs_hash), _panel_job, name, self.formats,
-                                  self.readings, str(self.out_dir))  # fmt: skip
+                self._submit(("panel", name, inputs_hash), _panel_job, name, self.formats,
+                             self.readings, str(self.out_dir))  # fmt: skip
         if animation:
             gif = self.out_dir / "fig5.gif"
             key = _hash({"animation": ANIMATION,
                          "preset": preset(ANIMATION["preset"]).as_config()})  # fmt: skip
             if self.force or self.manifest.get("animation_hash") != key or not gif.exists():
-                _log(self.progress, "rendering the animation fig5.gif")
-                self.tasks.submit(("animation", key), _animation_job, str(self.out_dir))
+                self._submit(("animation", key), _animation_job, str(self.out_dir))
         if beyond:
             self._start_beyond()
         self._start_searches()
@@ -408,9 +421,43 @@ class _Run:
             entry = self.manifest["beyond"].get(name, {})
             if (self.force or entry.get("inputs_hash") != key
                     or not all(p.exists() for p in paths)):  # fmt: skip
-                _log(self.progress, f"beyond the paper: drawing {name}")
-                self.tasks.submit(("beyond", name, key), beyond_job, name, self.formats,
-                                  str(self.out_dir))  # fmt: skip
+                self._submit(("beyond", name, key), beyond_job, name, self.formats,
+                             str(self.out_dir))  # fmt: skip
+
+    def _submit(self, key: tuple, func: Any, *args: Any, group: str | None = None) -> None:
+        """Submit a task: a job of its own, or one of the tasks of ``group``'s search job."""
+        if group is None:
+            self.alone += 1
+        else:
+            self.owner[key] = group
+            self.open.setdefault(group, [0, 0.0])[0] += 1
+        self.tasks.submit(key, func, *args)
+
+    def planned(self) -> int:
+        """The jobs of the run, once :meth:`start` has submitted what it can: the tasks of
+        their own, the figures with search tasks out and the figures still waiting for their
+        panels (each of which may need a search)."""
+        waiting = len(self.waiting) if self.mode != "none" else 0
+        return self.alone + len(self.open) + waiting
+
+    def finish(self, key: tuple, value: Any, seconds: float) -> None:
+        """Handle a finished task and report the job it ends."""
+        self.handle(key, value)
+        group = self.owner.pop(key, None)
+        if group is None:
+            label = "fig5.gif" if key[0] == "animation" else key[1]
+            self._report(label, seconds)
+            return
+        state = self.open[group]
+        state[0] -= 1
+        state[1] += seconds
+        if state[0] == 0:
+            del self.open[group]
+            self._report(f"{group} search", state[1])
+
+    def _report(self, label: str, seconds: float | None = None) -> None:
+        if self.bar is not None:
+            self.bar.done(label, seconds)
 
     def handle(self, key: tuple, value: Any) -> None:
         """Record the result of a finished job and start what it makes ready."""
@@ -455,16 +502,18 @@ class _Run:
             values = {k: v for p in mine for k, v in self.manifest["panels"][p]["values"].items()}
             if all(c.agrees for c in compare([r for r in self.readings if r.figure in mine],
                                               values)):  # fmt: skip
+                self._report(f"{g.name} agrees, no search")
                 continue
             key = self._search_hash(g)
             cached = self.manifest["search"].get(g.name, {})
             if not self.force and cached.get("hash") == key:
                 self.results[g.name] = SearchResult.from_dict(cached["result"])
                 self._start_corrected(self.results[g.name])
+                if g.name not in self.open:
+                    self._report(f"{g.name} search unchanged")
             else:
-                _log(self.progress, f"searching other readings of {g.name} ({self.mode})")
-                self.tasks.submit(("search", g.name, key), _search_job, g, self.readings,
-                                  self.variants, self.mode)  # fmt: skip
+                self._submit(("search", g.name, key), _search_job, g, self.readings,
+                             self.variants, self.mode, group=g.name)  # fmt: skip
 
     def _search_hash(self, g) -> str:
         mine = [r for r in self.readings if r.figure in g.panels]
@@ -489,8 +538,9 @@ class _Run:
         for panel in result.group.panels:
             key = self._corrected_hash(panel, dict(cand.overrides))
             if self.force or self.manifest["corrected"].get(panel, {}).get("hash") != key:
-                self.tasks.submit(("corrected", panel, key, cand.label), _corrected_job, panel,
-                                  dict(cand.overrides), self.readings)  # fmt: skip
+                self._submit(("corrected", panel, key, cand.label), _corrected_job, panel,
+                             dict(cand.overrides), self.readings,
+                             group=result.group.name)  # fmt: skip
 
     def corrected(self, results: Sequence[SearchResult]) -> tuple[Comparison, ...]:
         """The readings of every figure with an identified misprint, against the run with it
