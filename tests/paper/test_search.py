@@ -8,12 +8,14 @@ import pytest
 
 from rollerracer.paper import GROUPS, SEARCH_MODES, load_readings, search_group
 from rollerracer.paper.search import (
+    BODY,
     NEGATE_LAMBDA2,
     SearchResult,
     describe,
     scan_parameter,
     simulate_candidate,
 )
+from rollerracer.presets import preset
 
 QUICK, FULL = SEARCH_MODES["quick"], SEARCH_MODES["full"]
 
@@ -111,3 +113,61 @@ def test_moving_start_is_the_captions_v2_equal_zero():
 def test_describe_prints_the_papers_values():
     assert [describe(v) for v in (1 / 3, 1.5, math.pi / 2, -math.pi, 0.0, 2.25, 17.3)] == [
         "1/3", "3/2", "π/2", "-π", "0", "9/4", "17.3"]  # fmt: skip
+
+
+def _recording(seen):
+    """A stand-in run (every reading off by 2 tolerances) that records the overrides asked."""
+
+    def measurer(panel, overrides, readings, settings):
+        seen.append(dict(overrides))
+        return {r.signature(): r.value + 2.0 * r.tolerance for r in readings if r.figure == panel}
+
+    return measurer
+
+
+@pytest.mark.parametrize("settings", [QUICK, FULL], ids=["quick", "full"])
+def test_one_parameter_scans_span_a_decade_each_way(settings):
+    group = _group("fig8")  # printed J1 = 2, M = 2, c2 = 3, alpha = 1/3, Omega = 1 (caption)
+    readings = [r for r in load_readings() if r.figure == "fig8"]
+    seen = []
+    result = search_group(group, readings, (), settings, measurer=_recording(seen))
+    printed = {"J1": 2.0, "M": 2.0, "c2": 3.0, "alpha": 1 / 3, "Omega": 1.0}
+    for name, value in printed.items():
+        scan = next(s for s in result.scans if s.parameter == name)
+        assert scan.log and scan.printed == pytest.approx(value)
+        assert (scan.lo / value, scan.hi / value) == pytest.approx((0.1, 10.0))
+        # the runs asked for reach both ends (only this parameter changed)
+        tried = [ov[name] for ov in seen if set(ov) == {name}]
+        assert min(tried) / value == pytest.approx(0.1) and max(tried) / value == \
+            pytest.approx(10.0)  # fmt: skip
+    # the printed value is on the odd grid but costs no second run: one run without overrides
+    assert sum(1 for ov in seen if not ov) == 1
+    assert all(ov.get("J1") != 2.0 for ov in seen)
+
+
+def test_other_figures_body_parameters_come_with_this_figures_control():
+    group = _group("fig5")
+    readings = [r for r in load_readings() if r.figure in group.panels]
+    result = search_group(group, readings, (), QUICK, measurer=_recording([]))
+    # Fig. 9's caption: J1 = 20, c1 = 1, c2 = 2, delta = 10, k = 0.1, b = 1 (the preset)
+    nine = preset("fig9").params.as_dict()
+    assert (nine["k1"], nine["b1"], nine["c1"]) == (0.1, 1.0, 1.0)
+    figures = [dict(c.overrides) for c in result.candidates if c.kind == "figure"]
+    assert {k: nine[k] for k in BODY} in figures
+    # the control stays Fig. 5's own: no candidate of another figure's body sets it
+    assert all(not {"alpha", "Omega", "beta"} & ov.keys() for ov in figures)
+    # Fig. 3's body, Fig. 8's and Fig. 10's: the four other parameter sets of the paper
+    assert len(figures) == 4
+
+
+def test_a_path_figure_refits_the_span_for_every_other_figures_body():
+    group = _group("fig8")  # a path figure whose span is not printed
+    readings = [r for r in load_readings() if r.figure == "fig8"]
+    result = search_group(group, readings, (), QUICK, measurer=_recording([]))
+    figures = [dict(c.overrides) for c in result.candidates if c.kind == "figure"]
+    refits = [dict(c.overrides) for c in result.candidates if c.kind == "refit"]
+    assert len(figures) == 4
+    for body in figures:
+        match = [r for r in refits if {k: v for k, v in r.items() if k != "t_end"} == body]
+        assert len(match) == 1 and "t_end" in match[0]
+    assert all(c.discrete for c in result.candidates if c.kind == "refit")

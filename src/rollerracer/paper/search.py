@@ -10,10 +10,13 @@ scores candidate readings against every printed reading of those panels (the RMS
 1. *discrete* readings the paper or its notes suggest: the model-level variants of
    ``docs/paper-notes.md`` (λ2 with the opposite sign; the captions' "v2 = 0" start), the
    caption's values where a panel's label differs (``[[variant]]`` in
-   ``data/paper_readings.toml``), the parameter sets of the other figures, swapped pairs
-   (c1 and c2, J1 and J2, ε and δ) and sign flips of δ and ε;
-2. a continuous 1-D search over each parameter (a grid on a log or linear range, refined by
-   :func:`scipy.optimize.minimize_scalar` on the bracket of the best grid point), and over
+   ``data/paper_readings.toml``), the body parameters of every other figure (J1, J2, M, c1,
+   c2, δ, ε, k1, k2, b1, b2) with this figure's own control -- for a path figure whose span
+   is not printed, each also with a refitted time span --, swapped pairs (c1 and c2, J1 and
+   J2, ε and δ) and sign flips of δ and ε;
+2. a continuous 1-D search over each parameter (a grid on a log range from a tenth to ten
+   times the printed value, or a linear one for β and for parameters printed as 0, refined
+   by :func:`scipy.optimize.minimize_scalar` on the bracket of the best grid point), and over
    the time span for path figures whose span is not printed; the optima of α and β are also
    tried at the nearest simple value (1/3, π/2, ...);
 3. pairs of the best singles (each scanned member refined again in the pair), and the best
@@ -70,6 +73,8 @@ TRANSFORMS = (NEGATE_LAMBDA2, MOVING_START)
 IDENTIFY_SCORE_RATIO = 0.5
 #: the score given to a candidate whose run fails (a singular control, ...)
 FAILED = 1e6
+#: a 1-D search over a nonzero parameter spans this factor each way around the printed value
+SCAN_FACTOR = 10.0
 
 
 @dataclass(frozen=True)
@@ -113,7 +118,7 @@ class SearchSettings:
 
 
 SEARCH_MODES: dict[str, SearchSettings] = {
-    "quick": SearchSettings(grid=4, refine=2, pairs=3, pair_refine=0, span_refits=2,
+    "quick": SearchSettings(grid=5, refine=2, pairs=3, pair_refine=0, span_refits=2,
                             rtol=1e-5),
     "full": SearchSettings(grid=13, refine=10, pairs=5, pair_refine=4, span_refits=4),
 }
@@ -261,17 +266,36 @@ Measurer = Callable[[str, Mapping[str, float], Sequence[Reading], SearchSettings
                     Mapping[str, float]]  # fmt: skip
 
 
+def _printed_values(group: SearchGroup) -> dict[str, float]:
+    """The values every panel of ``group`` prints (parameters, harmonic control, span), keyed
+    as overrides: an override to one of them changes no run."""
+    common: dict[str, float] | None = None
+    for panel in group.panels:
+        problem = panel_problem(panel)
+        c = problem.control.as_dict()
+        mine = {**problem.params.as_dict(), "t_end": problem.t_end}
+        if c.get("kind") == "harmonic":
+            mine.update(alpha=c["alpha"], Omega=c["Omega"], beta=c["beta"])
+        mine = {k: float(f"{v:.10g}") for k, v in mine.items()}
+        common = mine if common is None else {k: v for k, v in common.items()
+                                               if mine.get(k) == v}  # fmt: skip
+    return common or {}
+
+
 class _Evaluator:
-    """Scores overrides on a group's panels, once per distinct set of overrides."""
+    """Scores overrides on a group's panels, once per distinct run: overrides to the printed
+    values are dropped from the key, so a scan's grid point at the printed value is free."""
 
     def __init__(self, group: SearchGroup, readings: Sequence[Reading], settings: SearchSettings,
                  measurer: Measurer) -> None:  # fmt: skip
         self.group, self.settings, self.measurer = group, settings, measurer
         self.readings = [r for r in readings if r.figure in group.panels]
         self.memo: dict[tuple, tuple[dict[str, float], str | None, float, int]] = {}
+        self.printed = _printed_values(group)
 
     def __call__(self, overrides: Mapping[str, float]):
-        key = tuple(sorted((k, float(f"{v:.10g}")) for k, v in overrides.items()))
+        rounded = ((k, float(f"{v:.10g}")) for k, v in overrides.items())
+        key = tuple(sorted((k, v) for k, v in rounded if self.printed.get(k) != v))
         if key not in self.memo:
             values: dict[str, float] = {}
             error = None
@@ -344,21 +368,22 @@ def _axes(group: SearchGroup) -> list[_Axis]:
     p = problem.params.as_dict()
     c = problem.control.as_dict()
     axes = []
+    f = SCAN_FACTOR
     for name in ("J1", "J2", "M", "c1", "c2", "delta", "eps"):
         v = p[name]
         if v == 0:
             axes.append(_Axis(name, (name,), v, -1.0, 1.0, False))
         else:
-            axes.append(_Axis(name, (name,), v, v / 3, 3 * v, True))
+            axes.append(_Axis(name, (name,), v, v / f, f * v, True))
     for a, b in (("k1", "k2"), ("b1", "b2")):
         if p[a] or p[b]:
             if p[a] == p[b]:
-                axes.append(_Axis(f"{a} = {b}", (a, b), p[a], p[a] / 10, 10 * p[a], True))
+                axes.append(_Axis(f"{a} = {b}", (a, b), p[a], p[a] / f, f * p[a], True))
             else:
-                axes += [_Axis(k, (k,), p[k], p[k] / 10, 10 * p[k], True) for k in (a, b) if p[k]]
+                axes += [_Axis(k, (k,), p[k], p[k] / f, f * p[k], True) for k in (a, b) if p[k]]
     if c.get("kind") == "harmonic":
-        axes.append(_Axis("alpha", ("alpha",), c["alpha"], c["alpha"] / 3, 3 * c["alpha"], True))
-        axes.append(_Axis("Omega", ("Omega",), c["Omega"], c["Omega"] / 3, 3 * c["Omega"], True))
+        axes.append(_Axis("alpha", ("alpha",), c["alpha"], c["alpha"] / f, f * c["alpha"], True))
+        axes.append(_Axis("Omega", ("Omega",), c["Omega"], c["Omega"] / f, f * c["Omega"], True))
         axes.append(_Axis("beta", ("beta",), c["beta"], -math.pi, math.pi, False))
     span = _span_axis(group)
     if span is not None:
@@ -416,21 +441,23 @@ def _label(overrides: Mapping[str, float]) -> str:
 
 # --- discrete candidates -----------------------------------------------------------------
 
-_GEOMETRY = ("J1", "J2", "M", "c1", "c2", "delta", "eps")
+#: the body parameters: what another figure's parameter set replaces (the control stays)
+BODY = ("J1", "J2", "M", "c1", "c2", "delta", "eps", "k1", "k2", "b1", "b2")
 
 
 def _other_figures(group: SearchGroup) -> list[tuple[str, dict[str, float]]]:
-    """The distinct parameter sets (J1 ... eps) of the other figures, labelled by figure."""
+    """The distinct body parameter sets (:data:`BODY`) of the other figures, labelled by
+    figure."""
     own = panel_problem(group.panels[0]).params.as_dict()
     seen: dict[tuple, str] = {}
     for spec in PANELS.values():
         p = preset(spec.preset)
-        values = tuple(p.params.as_dict()[k] for k in _GEOMETRY)
+        values = tuple(p.params.as_dict()[k] for k in BODY)
         seen.setdefault(values, p.figure)
     out = []
     for values, figure in seen.items():
-        mine = dict(zip(_GEOMETRY, values, strict=True))
-        if any(mine[k] != own[k] for k in _GEOMETRY):
+        mine = dict(zip(BODY, values, strict=True))
+        if any(mine[k] != own[k] for k in BODY):
             out.append((f"parameters of {figure}", mine))
     return out
 
@@ -494,7 +521,10 @@ def search_group(
             singles.append((ev.candidate(_label(axis.overrides(simple)) + " (simple value)",
                                          "simple", axis.overrides(simple)), None))  # fmt: skip
     pool = singles + _pairs(ev, singles, printed, settings)
-    pool += _span_refits(ev, group, pool, settings)
+    figures = [c for c, _ in singles if c.kind == "figure"]
+    refits = _span_refits(ev, group, figures, len(figures), settings)
+    pool += refits + _span_refits(ev, group, [c for c, _ in pool], settings.span_refits,
+                                  settings, done={c.overrides for c in figures})  # fmt: skip
     everything = {c.overrides: c for c, _ in pool}
     everything.setdefault(printed.overrides, printed)
     everything[printed.overrides] = printed
@@ -556,15 +586,19 @@ def _pairs(ev: _Evaluator, singles, printed: Candidate, settings: SearchSettings
     return out
 
 
-def _span_refits(ev: _Evaluator, group: SearchGroup, pool, settings: SearchSettings):
-    """The best discrete readings again with a free time span (path figures only)."""
+def _span_refits(ev: _Evaluator, group: SearchGroup, candidates: Sequence[Candidate],
+                 count: int, settings: SearchSettings, done: Iterable[tuple] = ()):  # fmt: skip
+    """The ``count`` best of the discrete ``candidates`` again with a free time span (path
+    figures only; not those whose overrides are among ``done``, refitted already)."""
     axis = _span_axis(group)
     if axis is None:
         return []
-    ranked = sorted((c for c, _ in pool if c.discrete and c.error is None
-                     and "t_end" not in dict(c.overrides)), key=lambda c: c.score)  # fmt: skip
+    done = set(done)
+    ranked = sorted((c for c in candidates if c.discrete and c.error is None
+                     and "t_end" not in dict(c.overrides) and c.overrides not in done),
+                    key=lambda c: c.score)  # fmt: skip
     out = []
-    for cand in ranked[: settings.span_refits]:
+    for cand in ranked[:count]:
         base = dict(cand.overrides)
         best, _ = scan_parameter(lambda x, b=base: ev({**b, **axis.overrides(x)})[2], axis.lo,
                                  axis.hi, log=True, grid=settings.grid,
