@@ -15,7 +15,7 @@ PACKAGE = Path(__file__).resolve().parents[1] / "src" / "rollerracer"
 
 #: lowest first; the first path component below rollerracer decides the layer
 LAYERS: tuple[tuple[str, ...], ...] = (
-    ("errors", "_validate", "_version", "units"),
+    ("errors", "_validate", "_version", "units", "progress"),
     ("params", "controls", "control", "hinge_control", "state", "geometry", "symbolic",
      "friction"),
     ("io", "scenario", "presets"),
