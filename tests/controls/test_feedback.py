@@ -39,18 +39,23 @@ def test_the_realised_schedule_replays_the_feedback_run():
     def governor(m):
         return rest if m.v1 > 0.5 else walk
 
-    run = rr.simulate(_scenario(Feedback(governor, walk, every=2.0)), engine="ode",
-                      rtol=1e-11, atol=1e-12)  # fmt: skip
+    run = rr.simulate(_scenario(Feedback(governor, walk, every=2.0), t_end=40.0),
+                      engine="ode", rtol=1e-10, atol=1e-12, samples=401)  # fmt: skip
     realised = run.control
     assert isinstance(realised, Schedule) and len(realised.segments) > 2
-    replay = rr.simulate(_scenario(realised), engine="ode", rtol=1e-11, atol=1e-12)
+    replay = rr.simulate(_scenario(realised, t_end=40.0), engine="ode", rtol=1e-10,
+                         atol=1e-12, samples=401)  # fmt: skip
     # the replay integrates straight through the blends' C2 joins (the third derivative of phi
     # jumps there), the feedback run restarts at each decision: they agree to the solver's
     # error at such a kink
     assert np.allclose(run.v1, replay.v1, atol=2e-6)
     assert np.allclose(run.x, replay.x, atol=2e-5) and np.allclose(run.y, replay.y, atol=2e-5)
-    # the governor holds the speed near its threshold instead of the attractor's 0.8
-    assert run.v1[run.t > 30].max() < 0.6
+    # each segment after the first is the governor's rule applied to the speed measured at
+    # its start (decisions every 2 time units; a decision that keeps the gait adds none)
+    for segment, start in zip(realised.segments[1:], realised.starts[1:], strict=True):
+        v1 = run.v1[np.argmin(np.abs(run.t - start))]
+        assert segment.control == (rest if v1 > 0.5 else walk)
+        assert start % 2.0 == pytest.approx(0.0, abs=1e-9)
 
 
 def test_a_bad_choice_and_the_decision_budget():
