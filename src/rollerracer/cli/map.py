@@ -28,7 +28,12 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                         "dims without coordinates such as xy)")
     parser.add_argument("--out", metavar="FILE.png|FILE.svg", default=None,
                         help="output image (default: STORE_QUANTITY.png)")
-    parser.add_argument("--title", default=None, help="title of the map")
+    parser.add_argument("--title", default=None,
+                        help="title of the map (matplotlib mathtext between $...$; a literal "
+                        "dollar as \\$)")
+    parser.add_argument("--style", choices=("default", "paper"), default="default",
+                        help="paper: serif fonts, 3.4 x 2.6 in (an article column), no "
+                        "default title, tight layout, 300 dpi")
     parser.set_defaults(func=run)
 
 
@@ -38,7 +43,7 @@ def run(args: argparse.Namespace) -> int:
 
     from ..errors import OutputError
     from ..io import atomic_path, check_writable, parse_set
-    from ..studies import open_study
+    from ..studies.store import load_result
 
     out = Path(args.out) if args.out else Path(
         f"{Path(args.store).with_suffix('')}_{args.quantity}.png")
@@ -47,17 +52,24 @@ def run(args: argparse.Namespace) -> int:
         raise OutputError(f"--out must end in .png or .svg, got {str(out)!r}")
     check_writable(out)
     select = parse_set(args.select)
-    ds = open_study(args.store).load()
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    from ..plotting.maps import plot_map
+    from ..plotting.maps import check_title, map_style, plot_map
 
-    ax = plot_map(ds, args.x, args.y, args.quantity, select=select, title=args.title)
-    with atomic_path(out) as tmp:
-        ax.figure.savefig(tmp, format=suffix[1:], dpi=130)
-    plt.close(ax.figure)
+    if args.title is not None:
+        check_title(args.title)  # before the store is read
+    ds = load_result(args.store)
+    with map_style(args.style):
+        ax = plot_map(ds, args.x, args.y, args.quantity, select=select, title=args.title,
+                      style=args.style)  # fmt: skip
+        try:
+            with atomic_path(out) as tmp:
+                ax.figure.savefig(tmp, format=suffix[1:],
+                                  dpi=300 if args.style == "paper" else 130)  # fmt: skip
+        finally:
+            plt.close(ax.figure)
     print(f"wrote {out}")
     return 0

@@ -88,6 +88,10 @@ class Group:
     ``compute(point, options)`` returns the result the quantities' ``extract`` read.
     ``grid(points, options, names)``, if given, evaluates the quantities ``names`` of the group
     over a whole chunk at once (see :mod:`rollerracer.studies.quantities`).
+    ``torque_options`` is None for a group that needs a prescribed hinge angle; for one that
+    also runs with a torque-driven hinge (a base such as ``servo_fig3``), the allowed values
+    of the options that then change, the first one the default (``{"engine": ("torque",
+    "auto")}``).
     """
 
     name: str
@@ -95,6 +99,7 @@ class Group:
     options: Mapping[str, Option] = field(default_factory=dict)
     description: str = ""
     grid: Callable[..., Any] | None = None
+    torque_options: Mapping[str, tuple[Any, ...]] | None = None
 
 
 @dataclass(frozen=True)

@@ -326,12 +326,14 @@ register_group(Group(
     compute=_trajectory,
     options={
         "t_end": Option(None, optional_positive_float, "horizon (default: the study's t_end)"),
-        "engine": Option("periodic", choice("periodic", "ode", "auto"),
-                         "engine of simulate() (periodic: the period map; ode: DOP853)"),
+        "engine": Option("periodic", choice("periodic", "ode", "auto", "torque"),
+                         "engine of simulate() (periodic: the period map; ode: DOP853; "
+                         "torque: a torque-driven hinge, the default for such a base)"),
         "samples_per_period": Option(64, positive_int,
                                      "output samples per period (distance by Simpson's rule)"),
     },
     description="one run of simulate() from the point's initial state to t_end",
+    torque_options={"engine": ("torque", "auto")},
 ))
 
 

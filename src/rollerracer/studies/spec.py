@@ -43,12 +43,18 @@ import numpy as np
 
 from ..control import Control, Fourier, Harmonic, control_from_mapping
 from ..errors import ConfigError, InvalidParameterError
+from ..hinge_control import flat_control_keys, is_torque_control, override_control
 from ..io import INITIAL_KEYS, PARAM_KEYS, load_config
-from ..presets import Preset, preset, preset_names
-from .catalogue import Point, Quantity, group, groups, quantity
+from ..presets import Preset, hinge_preset_names, preset, preset_names
+from .catalogue import Point, Quantity, group, groups, quantity, quantity_names
 
 __all__ = ["Study", "Axis", "Design", "QuantitySpec", "load_study", "loads_study",
-           "KEY_INFO", "problem_at"]  # fmt: skip
+           "KEY_INFO", "problem_at", "MAX_STUDY_POINTS", "is_geometric"]  # fmt: skip
+
+#: the most points a study may have (axes times design samples): checked from the axis
+#: definitions before any coordinate is built. Ten million points are 80 MB per float64
+#: variable in the store and in the client's memory when a map loads it; split a larger study.
+MAX_STUDY_POINTS = 10_000_000
 
 _TOP = ("base", "quantities", "t_end", "chunk_size", "title", "description", "set", "axes",
         "design", "quantity")  # fmt: skip
@@ -90,7 +96,13 @@ def _is_fourier_key(key: str) -> bool:
 
 
 def key_info(key: str) -> tuple[str, str]:
-    """(long_name, units) of an axis key."""
+    """(long_name, units) of an axis key, or of tied keys ``"k1,k2"`` ("k1 = k2 (...)")."""
+    if "," in key:
+        keys = [k.strip() for k in key.split(",")]
+        infos = [key_info(k) for k in keys]
+        units = {u for _, u in infos}
+        long = "; ".join(n for n, _ in infos)
+        return (f"{' = '.join(keys)} ({long})", units.pop() if len(units) == 1 else "mixed")
     if key in KEY_INFO:
         return KEY_INFO[key]
     if _is_fourier_key(key):
@@ -103,19 +115,30 @@ def _option_keys() -> tuple[str, ...]:
     return tuple(dict.fromkeys(k for g in groups() for k, o in g.options.items() if o.sweepable))
 
 
-def axis_keys_text() -> str:
-    """The allowed axis keys, for error messages."""
-    return (f"{' '.join(PARAM_KEYS)}, alpha Omega beta (harmonic) or Omega a0 cos1 sin1 ... "
-            f"(Fourier), {' '.join(INITIAL_KEYS)}, t_end, {' '.join(_option_keys())}")
+def axis_keys_text(control: Any = None) -> str:
+    """The allowed axis keys (for a base with ``control``), for error messages."""
+    if control is not None and is_torque_control(control):
+        controls = f"{' '.join(flat_control_keys(control))} (the hinge control)"
+    else:
+        controls = "alpha Omega beta (harmonic) or Omega a0 cos1 sin1 ... (Fourier)"
+    return (f"{' '.join(PARAM_KEYS)}, {controls}, {' '.join(INITIAL_KEYS)}, t_end, "
+            f"{' '.join(_option_keys())}")
 
 
-def _check_key(key: str, where: str) -> None:
-    if key in PARAM_KEYS or key in INITIAL_KEYS or key in ("alpha", "Omega", "beta", "a0",
-                                                          "t_end"):  # fmt: skip
+def _control_key(key: str, control: Any) -> bool:
+    """Is ``key`` a key of the base's control (harmonic/Fourier keys, or the scalar keys of a
+    torque or servo control)?"""
+    if control is not None and is_torque_control(control):
+        return key in flat_control_keys(control)
+    return key in ("alpha", "Omega", "beta", "a0") or _is_fourier_key(key)
+
+
+def _check_key(key: str, where: str, control: Any = None) -> None:
+    if key in PARAM_KEYS or key in INITIAL_KEYS or key in ("t_end", *_option_keys()):
         return
-    if _is_fourier_key(key) or key in _option_keys():
+    if _control_key(key, control):
         return
-    raise ConfigError(f"{where}: unknown key {key!r}; allowed: {axis_keys_text()}")
+    raise ConfigError(f"{where}: unknown key {key!r}; allowed: {axis_keys_text(control)}")
 
 
 def _number(value: Any, where: str) -> float:
@@ -124,20 +147,57 @@ def _number(value: Any, where: str) -> float:
     return float(value)
 
 
+def is_geometric(values: Any) -> bool:
+    """True for at least three positive values with a constant ratio other than 1 (to 1e-9):
+    an axis to draw on a log scale."""
+    v = np.asarray(values, dtype=float)
+    if v.ndim != 1 or v.size < 3 or not np.all(np.isfinite(v)) or not np.all(v > 0):
+        return False
+    ratios = v[1:] / v[:-1]
+    return bool(abs(ratios[0] - 1) > 1e-9 and np.allclose(ratios, ratios[0], rtol=1e-9, atol=0))
+
+
 @dataclass(frozen=True, eq=False)
 class Axis:
-    """One dimension of the study: a key and its coordinate values."""
+    """One dimension of the study: its name, the keys it sets and its coordinate values.
+
+    An axis named ``"k1,k2"`` ties keys: it sets k1 and k2 to the same value at each point
+    (``keys`` = ("k1", "k2")). ``spacing`` is "log" for a logspace axis or a list of values
+    with a constant ratio, else "linear" (regime maps draw the axis on that scale).
+    """
 
     name: str
     values: np.ndarray
+    keys: tuple[str, ...] = ()
+    spacing: str = "linear"
+
+    def __post_init__(self) -> None:
+        if not self.keys:
+            object.__setattr__(self, "keys", (self.name,))
 
 
-def _axis(name: str, spec: Any, where: str) -> Axis:
+def axis_keys(name: str, where: str) -> tuple[str, ...]:
+    """The keys of an axis name: ``"k1"`` or tied keys ``"k1,k2"`` (each once)."""
+    keys = tuple(k.strip() for k in name.split(","))
+    if any(not k for k in keys):
+        raise ConfigError(f"{where}: an axis name is a key or keys joined by commas "
+                          f"(\"k1,k2\"), got {name!r}")  # fmt: skip
+    if len(set(keys)) != len(keys):
+        raise ConfigError(f"{where}: axis {name!r} names a key twice")
+    return keys
+
+
+def _axis(name: str, spec: Any, where: str):
+    """(number of values, a function building the :class:`Axis`): the size is known, and
+    checked against :data:`MAX_STUDY_POINTS`, before any value is allocated."""
+    keys = axis_keys(name, where)
+    name = ",".join(keys)
     if isinstance(spec, list):
         if not spec:
             raise ConfigError(f"{where}: an empty list of values")
         values = np.array([_number(v, f"{where}[{i}]") for i, v in enumerate(spec)])
-        return Axis(name, values)
+        spacing = "log" if is_geometric(values) else "linear"
+        return values.size, lambda: Axis(name, values, keys, spacing)
     if isinstance(spec, Mapping):
         kinds = [k for k in spec if k in ("linspace", "logspace")]
         extra = [k for k in spec if k not in ("linspace", "logspace")]
@@ -165,8 +225,8 @@ def _axis(name: str, spec: Any, where: str) -> Axis:
             if not (start > 0 and stop > 0):
                 raise ConfigError(f"{where}.logspace: start and stop must be > 0 (they are the "
                                   f"end values), got {start!r}, {stop!r}")  # fmt: skip
-            return Axis(name, np.geomspace(start, stop, num))
-        return Axis(name, np.linspace(start, stop, num))
+            return num, lambda: Axis(name, np.geomspace(start, stop, num), keys, "log")
+        return num, lambda: Axis(name, np.linspace(start, stop, num), keys, "linear")
     raise ConfigError(f"{where}: expected a list of values or a linspace/logspace table, "
                       f"got {spec!r}")  # fmt: skip
 
@@ -221,7 +281,6 @@ def _design(spec: Any, where: str) -> Design:
         raise ConfigError(f"{where}.bounds must be a table of key = [low, high], got {bounds!r}")
     out = {}
     for key, b in bounds.items():
-        _check_key(key, f"{where}.bounds")
         if not isinstance(b, list) or len(b) != 2:
             raise ConfigError(f"{where}.bounds.{key} must be [low, high], got {b!r}")
         lo, hi = (_number(v, f"{where}.bounds.{key}") for v in b)
@@ -292,14 +351,15 @@ def _quantity_specs(names: Any, options: Any, where: str) -> tuple[QuantitySpec,
 def _base(spec: Any, folder: Path, where: str) -> Preset:
     if not isinstance(spec, str):
         raise ConfigError(f"{where}: base must be a preset name or a config path, got {spec!r}")
-    if spec in preset_names():
+    if spec in preset_names() or spec in hinge_preset_names():
         return preset(spec)
     path = Path(spec)
     if not path.is_absolute():
         path = folder / path
     if not path.exists():
         raise ConfigError(f"{where}: base {spec!r} is neither a preset "
-                          f"({', '.join(preset_names())}) nor an existing config file")
+                          f"({', '.join((*preset_names(), *hinge_preset_names()))}) nor an "
+                          "existing config file")  # fmt: skip
     return preset("fig3").with_config(load_config(path))
 
 
@@ -319,12 +379,13 @@ def problem_at(base: Preset, values: Mapping[str, float]) -> tuple[Point, dict[s
         InvalidParameterError, ConfigError: a value breaks its rule (M <= 0, Omega <= 0, ...).
     """
     params = {k: v for k, v in values.items() if k in PARAM_KEYS}
-    control_keys = {k: v for k, v in values.items()
-                    if k in ("alpha", "Omega", "beta", "a0") or _is_fourier_key(k)}  # fmt: skip
+    control = base.control
+    control_keys = {k: v for k, v in values.items() if _control_key(k, control)}
     initial = {k: float(v) for k, v in values.items() if k in INITIAL_KEYS}
     options = {k: float(v) for k, v in values.items() if k in _option_keys()}
-    control = base.control
-    if control_keys:
+    if control_keys and is_torque_control(control):
+        control = override_control(control, {k: float(v) for k, v in control_keys.items()})
+    elif control_keys:
         fourier = [k for k in control_keys if k == "a0" or _is_fourier_key(k)]
         if fourier or isinstance(control, Fourier):
             if any(k in control_keys for k in ("alpha", "beta")):
@@ -356,6 +417,37 @@ def problem_at(base: Preset, values: Mapping[str, float]) -> tuple[Point, dict[s
     if not point.t_end > 0:
         raise InvalidParameterError(f"t_end must be > 0, got {point.t_end!r}")
     return point, options
+
+
+def _torque_quantities(quantities: tuple[QuantitySpec, ...], given: Mapping[str, Any],
+                       base: Preset, where: str) -> tuple[QuantitySpec, ...]:
+    """The quantities of a study whose base drives the hinge by a torque or a servo.
+
+    Only groups with ``torque_options`` can be computed (the others need a prescribed angle:
+    refused, naming the quantity and the preset); their options take the torque defaults
+    (the trajectory runs on the ``torque`` engine) and must be among the allowed values.
+    """
+    kind = base.control.as_dict()["kind"]
+    out = []
+    for q in quantities:
+        g = group(q.group)
+        if g.torque_options is None:
+            able = [n for n in quantity_names() if group(quantity(n).group).torque_options]
+            raise ConfigError(
+                f"{where}: quantity {q.name!r} needs a prescribed hinge angle, and base "
+                f"{base.name!r} drives the hinge by a {kind} control; with such a base the "
+                f"study can compute: {', '.join(able)}")  # fmt: skip
+        options = dict(q.options)
+        for key, allowed in g.torque_options.items():
+            value = (given.get(q.name) or {}).get(key)
+            if value is None:
+                options[key] = allowed[0]
+            elif value not in allowed:
+                raise ConfigError(
+                    f"{where}: [quantity.{q.name}] {key} = {value!r} cannot run the {kind}-"
+                    f"driven hinge of base {base.name!r}; allowed: {', '.join(allowed)}")
+        out.append(QuantitySpec(q.name, tuple(sorted(options.items()))))
+    return tuple(out)
 
 
 @dataclass(frozen=True, eq=False)
@@ -420,7 +512,7 @@ class Study:
             samples = np.arange(self.design.n)[region[-1]]
             grids.append(samples.astype(float))
         mesh = np.meshgrid(*grids, indexing="ij") if grids else []
-        out = {a.name: m.ravel() for a, m in zip(self.axes, mesh, strict=False)}
+        out = {k: m.ravel() for a, m in zip(self.axes, mesh, strict=False) for k in a.keys}
         if self.design is not None:
             rows = mesh[-1].ravel().astype(np.int64)
             for j, key in enumerate(self.design.bounds):
@@ -481,18 +573,36 @@ def _build(spec: Mapping[str, Any], base: Preset, where: str) -> Study:
     fixed = spec.get("set", {})
     if not isinstance(fixed, Mapping):
         raise ConfigError(f"{where}: [set] must be a table, got {fixed!r}")
+    control = base.control
     for key, value in fixed.items():
-        _check_key(key, f"{where} [set]")
+        _check_key(key, f"{where} [set]", control)
         _number(value, f"{where} [set] {key}")
     axes_spec = spec.get("axes", {})
     if not isinstance(axes_spec, Mapping):
         raise ConfigError(f"{where}: [axes] must be a table, got {axes_spec!r}")
-    axes = []
-    for key, value in axes_spec.items():
-        _check_key(key, f"{where} [axes]")
-        axes.append(_axis(key, value, f"{where} axes.{key}"))
+    sized = []
+    for name, value in axes_spec.items():
+        for key in axis_keys(name, f"{where} [axes]"):
+            _check_key(key, f"{where} [axes] {name!r}", control)
+        if "," in name and key_info(name)[1] == "mixed":
+            raise ConfigError(f"{where} [axes] {name!r}: tied keys must have the same units, "
+                              f"got {', '.join(key_info(k.strip())[1] for k in name.split(','))}")
+        sized.append(_axis(name, value, f"{where} axes.{name}"))
+    if "design" in spec:
+        n = spec["design"].get("n") if isinstance(spec["design"], Mapping) else None
+        sized.append((n if isinstance(n, int) and not isinstance(n, bool) else 1, None))
+    size = math.prod(n for n, _ in sized)  # Python integers: no overflow
+    if size > MAX_STUDY_POINTS:
+        shape = " x ".join(str(n) for n, _ in sized)
+        raise ConfigError(f"{where}: the study has {size:,} points ({shape}), more than the "
+                          f"budget of {MAX_STUDY_POINTS:,} (MAX_STUDY_POINTS); split it into "
+                          "smaller studies")  # fmt: skip
+    axes = [make() for _, make in sized if make is not None]
     design = _design(spec["design"], f"{where} design") if "design" in spec else None
-    keys = [a.name for a in axes] + (list(design.bounds) if design else [])
+    if design is not None:
+        for key in design.bounds:
+            _check_key(key, f"{where} design.bounds", control)
+    keys = [k for a in axes for k in a.keys] + (list(design.bounds) if design else [])
     twice = sorted({k for k in keys if keys.count(k) > 1} | (set(keys) & set(fixed)))
     if twice:
         raise ConfigError(f"{where}: key(s) {', '.join(map(repr, twice))} given more than once "
@@ -515,6 +625,8 @@ def _build(spec: Mapping[str, Any], base: Preset, where: str) -> Study:
             raise ConfigError(f"{where} [set]: {exc}") from None
         base = dataclasses.replace(base, params=point.params, control=point.control,
                                    initial=dict(point.initial), t_end=point.t_end)  # fmt: skip
+    if is_torque_control(base.control):
+        quantities = _torque_quantities(quantities, spec.get("quantity") or {}, base, where)
     grid_only = all(q.quantity.grid and q.option("engine") == "grid" for q in quantities)
     chunk_size = spec.get("chunk_size", 65536 if grid_only else 64)
     if isinstance(chunk_size, bool) or not isinstance(chunk_size, int) or chunk_size < 1:

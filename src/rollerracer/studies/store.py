@@ -9,7 +9,10 @@ form (``study_fingerprint``) and the package version. The Zarr chunks are the st
 Commit protocol (resume after a crash or ``kill -9``): the variables of a chunk are written
 first (Zarr writes each chunk file to a temporary name and renames it), then the chunk's
 element of ``chunk_done`` is set to 1 (its own Zarr chunk, written the same way). A chunk whose
-flag is 0 is computed again; a flag of 1 means every variable of the chunk is on disk.
+flag is 0 is computed again; a flag of 1 means every variable of the chunk is on disk. A
+finished store gets consolidated metadata (so ``xarray.open_zarr(path)`` opens it without a
+warning); a chunk file that cannot be decoded (a damaged disk, a truncated copy) is found by
+:func:`damaged_chunks`, and the sweep computes it again.
 """
 
 from __future__ import annotations
@@ -26,7 +29,8 @@ from ..io import atomic_path
 from .catalogue import ERROR_CODES
 from .spec import Study, key_info
 
-__all__ = ["create_or_check", "write_chunk", "done_chunks", "open_study", "to_netcdf"]
+__all__ = ["create_or_check", "write_chunk", "done_chunks", "open_study", "load_result",
+           "damaged_chunks", "consolidate", "to_netcdf"]  # fmt: skip
 
 
 def _template(study: Study):
@@ -39,8 +43,10 @@ def _template(study: Study):
     coords: dict[str, Any] = {}
     for axis in study.axes:
         name, units = key_info(axis.name)
-        coords[axis.name] = xr.Variable(axis.name, axis.values,
-                                        {"long_name": name, "units": units})  # fmt: skip
+        attrs = {"long_name": name, "units": units, "spacing": axis.spacing}
+        if len(axis.keys) > 1:
+            attrs["keys"] = list(axis.keys)  # a tied axis: each key has this value
+        coords[axis.name] = xr.Variable(axis.name, axis.values, attrs)
     if study.design is not None:
         coords["sample"] = xr.Variable("sample", np.arange(study.design.n),
                                        {"long_name": "index of the sample of the design",
@@ -135,11 +141,58 @@ def write_chunk(study: Study, path: str | Path, index: int, values: dict[str, np
 
 
 def done_chunks(path: str | Path) -> np.ndarray:
-    """The chunk_done flags of a store (1: committed)."""
+    """The chunk_done flags of a store (1: committed; a flag that cannot be read counts 0)."""
     import zarr
 
     root = zarr.open_group(str(path), mode="r", zarr_format=3)
-    return np.asarray(root["chunk_done"][:])
+    flags = root["chunk_done"]
+    try:
+        return np.asarray(flags[:])
+    except Exception:  # noqa: BLE001 (a damaged flag file: read them one by one)
+        out = np.zeros(flags.shape, dtype=np.int8)
+        for i in range(flags.shape[0]):
+            try:
+                out[i] = flags[i]
+            except Exception:  # noqa: BLE001
+                out[i] = 0
+        return out
+
+
+def damaged_chunks(study: Study, path: str | Path) -> list[int]:
+    """The chunks of ``study`` whose data cannot be read back from the store at ``path``.
+
+    Each variable is read whole; only a variable that fails is read chunk by chunk, so the
+    cost on an intact store is one read of it.
+    """
+    import zarr
+
+    root = zarr.open_group(str(path), mode="r", zarr_format=3)
+    bad: set[int] = set()
+    for name in [q.name for q in study.quantities] + ["error"]:
+        arr = root[name]
+        try:
+            arr[...]
+            continue
+        except Exception:  # noqa: BLE001 (any decoding error of a chunk file)
+            pass
+        for i in range(study.n_chunks):
+            region = study.chunk_slices(i)
+            try:
+                arr[region + (slice(None),) * (arr.ndim - len(region))]
+            except Exception:  # noqa: BLE001
+                bad.add(i)
+    return sorted(bad)
+
+
+def consolidate(path: str | Path) -> None:
+    """Write the consolidated metadata of a finished store (idempotent)."""
+    import warnings
+
+    import zarr
+
+    with warnings.catch_warnings():  # "not part of the Zarr format 3 specification"
+        warnings.simplefilter("ignore")
+        zarr.consolidate_metadata(str(path))
 
 
 def open_study(path: str | Path, allow_partial: bool = False):
@@ -148,11 +201,15 @@ def open_study(path: str | Path, allow_partial: bool = False):
     Raises:
         OutputError: not a study store, or (unless ``allow_partial``) chunks still missing.
     """
+    import warnings
+
     import xarray as xr
 
     path = Path(path)
     try:
-        ds = xr.open_zarr(path, consolidated=False)
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            ds = xr.open_zarr(path, consolidated=False)
     except Exception as exc:  # noqa: BLE001
         raise OutputError(f"cannot open study store {str(path)!r}: {exc}") from None
     if "chunk_done" not in ds:
@@ -162,6 +219,51 @@ def open_study(path: str | Path, allow_partial: bool = False):
         raise OutputError(f"study {str(path)!r} is incomplete ({int(done.sum())} of {done.size} "
                           "chunks): run the same sweep command again to finish it")  # fmt: skip
     return ds
+
+
+def load_result(path: str | Path, allow_partial: bool = False):
+    """The study result at ``path`` read into memory (:func:`open_study`, then ``load``).
+
+    Raises:
+        OutputError: as :func:`open_study`, or a chunk file cannot be decoded: "the store ...
+            is damaged at VARIABLE ..., re-run the sweep to repair it".
+    """
+    import warnings
+
+    ds = open_study(path, allow_partial=allow_partial)
+    for name in ds.variables:
+        try:
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore")
+                ds[name].variable.load()  # in place: the Dataset holds the values
+        except Exception as exc:  # noqa: BLE001 (a damaged chunk file: a codec error)
+            where = _damaged_where(path, name)
+            raise OutputError(
+                f"the store {str(path)!r} is damaged at {where} ({type(exc).__name__}: "
+                f"{str(exc).splitlines()[0] if str(exc) else 'unreadable'}); re-run the same "
+                "sweep command to repair it (the damaged chunks are computed again)") from None
+    return ds
+
+
+def _damaged_where(path: str | Path, name: str) -> str:
+    """``variable 'name', chunk (i, j)`` of the first Zarr chunk of ``name`` that fails."""
+    import itertools
+
+    import zarr
+
+    try:
+        arr = zarr.open_group(str(path), mode="r", zarr_format=3)[name]
+        grid = [range(-(-s // c)) for s, c in zip(arr.shape, arr.chunks, strict=True)]
+        for pos in itertools.product(*grid):
+            region = tuple(slice(p * c, (p + 1) * c) for p, c in zip(pos, arr.chunks,
+                                                                      strict=True))
+            try:
+                arr[region]
+            except Exception:  # noqa: BLE001
+                return f"variable {name!r}, chunk {pos}"
+    except Exception:  # noqa: BLE001
+        pass
+    return f"variable {name!r}"
 
 
 def to_netcdf(ds, path: str | Path) -> Path:

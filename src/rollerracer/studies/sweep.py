@@ -5,7 +5,8 @@ same study), submits one task per chunk not yet done to a ``dask.distributed`` c
 ``LocalCluster`` with one single-threaded worker process per core by default, or the
 scheduler at ``scheduler`` -- and writes each result as it arrives (the client is the only
 writer, so workers need no access to the store). Running it again after a crash computes
-only the chunks still missing.
+only the chunks still missing, and those whose files can no longer be read; the finished
+store gets consolidated metadata.
 """
 
 from __future__ import annotations
@@ -22,7 +23,7 @@ import numpy as np
 from .catalogue import ERROR_CODES
 from .compute import compute_chunk
 from .spec import Study
-from .store import create_or_check, done_chunks, write_chunk
+from .store import consolidate, create_or_check, damaged_chunks, done_chunks, write_chunk
 
 __all__ = ["SweepReport", "run_study", "local_cluster", "WORKER_MMAP_THRESHOLD"]
 
@@ -62,6 +63,9 @@ def run_study(study: Study, out: str | Path, *, scheduler: str | None = None,
     start = time.perf_counter()
     create_or_check(study, out)
     done = done_chunks(out)
+    if done.any():  # a resumed store: damaged chunk files are computed again
+        for i in damaged_chunks(study, out):
+            done[i] = 0
     missing = [int(i) for i in np.flatnonzero(done == 0)]
     bar = _progress(study.n_chunks, int(done.sum()), progress)
     try:
@@ -82,6 +86,7 @@ def run_study(study: Study, out: str | Path, *, scheduler: str | None = None,
                     _run_on(c, study, out, missing, bar)
     finally:
         bar.close()
+    consolidate(out)
     return SweepReport(out, study.size, study.n_chunks, study.n_chunks - len(missing),
                        len(missing), time.perf_counter() - start, _errors(out))  # fmt: skip
 
