@@ -154,6 +154,12 @@ def map_slice(ds, x: str, y: str, name: str, select: Mapping[str, Any] | None = 
     return da.transpose(y, x), err.transpose(y, x)
 
 
+def _own(ds, name: str, select: Mapping[str, Any] | None) -> dict[str, Any]:
+    """The part of ``select`` over the dims of ``ds[name]`` (the boundary of a vector
+    quantity's map: ``turn`` is not a dim of mean_G1)."""
+    return {k: v for k, v in (select or {}).items() if k in ds[name].dims}
+
+
 def _label(da, short: bool = False) -> str:
     """``long_name [units]``; ``short`` (paper style): the symbol of an axis ("$\\alpha$",
     "k1 = k2") or the long name up to its first parenthesis."""
@@ -244,13 +250,13 @@ def _plot_map(ds, x, y, quantity, ax, select, levels, boundary, title, paper):
     if boundary and min(z.shape) >= 2:
         line = None
         if "mean_G1" in ds.data_vars:
-            g1, _ = map_slice(ds, x, y, "mean_G1", select)
+            g1, _ = map_slice(ds, x, y, "mean_G1", _own(ds, "mean_G1", select))
             g = np.asarray(g1.values, dtype=float)
             if np.isfinite(g).any() and np.nanmin(g) < 0 < np.nanmax(g):
                 line = ax.contour(xs, ys, np.ma.masked_invalid(g), levels=[0.0], colors="m",
                                   linewidths=1.6, linestyles="--")  # fmt: skip
         elif "omega_class" in ds.data_vars and quantity != "omega_class":
-            oc, _ = map_slice(ds, x, y, "omega_class", select)
+            oc, _ = map_slice(ds, x, y, "omega_class", _own(ds, "omega_class", select))
             o = np.asarray(oc.values, dtype=float)
             if np.nanmin(o) < 0.5 < np.nanmax(o):
                 line = ax.contour(xs, ys, np.ma.masked_invalid(o), levels=[0.5], colors="m",
