@@ -154,6 +154,31 @@ def map_slice(ds, x: str, y: str, name: str, select: Mapping[str, Any] | None = 
     return da.transpose(y, x), err.transpose(y, x)
 
 
+def _cells(ax, xe, ye, mask: np.ndarray, color: str, hatch: str | None = None) -> None:
+    """Fill the cells where ``mask`` holds (whole cells, up to the edges of the map)."""
+    from matplotlib.colors import ListedColormap
+
+    cells = ax.pcolor(xe, ye, np.ma.masked_where(~mask, np.ones(mask.shape)),
+                      cmap=ListedColormap([color]), edgecolors="none")  # fmt: skip
+    if hatch:
+        cells.set_hatch(hatch)
+
+
+def _log_axis(ax, axis) -> None:
+    """A log scale with plain numbers (0.5, 1, 2), minor ticks labelled at 2 and 5 times a
+    power of ten (instead of 3 x 10^0)."""
+    from matplotlib import ticker
+
+    (ax.set_xscale if axis is ax.xaxis else ax.set_yscale)("log")
+
+    def minor(v, _pos):
+        lead = round(v / 10 ** math.floor(math.log10(v)), 6)
+        return f"{v:g}" if lead in (2.0, 5.0) else ""
+
+    axis.set_major_formatter(ticker.FuncFormatter(lambda v, _pos: f"{v:g}"))
+    axis.set_minor_formatter(ticker.FuncFormatter(minor))
+
+
 def _own(ds, name: str, select: Mapping[str, Any] | None) -> dict[str, Any]:
     """The part of ``select`` over the dims of ``ds[name]`` (the boundary of a vector
     quantity's map: ``turn`` is not a dim of mean_G1)."""
@@ -240,12 +265,11 @@ def _plot_map(ds, x, y, quantity, ax, select, levels, boundary, title, paper):
     singular = codes == SINGULAR_CODE
     failed = (codes != 0) & ~singular
     if singular.any():
-        ax.contourf(xs, ys, singular.astype(float), levels=[0.5, 1.5], colors=["0.55"],
-                    hatches=["////"], alpha=0.9)  # fmt: skip
+        _cells(ax, xe, ye, singular, "0.55", hatch="////")
         handles.append(Patch(facecolor="0.55", hatch="////",
                              label=f"singular: S1 = 0 ({int(singular.sum())} points)"))
     if failed.any():
-        ax.contourf(xs, ys, failed.astype(float), levels=[0.5, 1.5], colors=["0.3"])
+        _cells(ax, xe, ye, failed, "0.3")
         handles.append(Patch(facecolor="0.3", label=f"failed ({int(failed.sum())} points)"))
     if boundary and min(z.shape) >= 2:
         line = None
@@ -254,21 +278,21 @@ def _plot_map(ds, x, y, quantity, ax, select, levels, boundary, title, paper):
             g = np.asarray(g1.values, dtype=float)
             if np.isfinite(g).any() and np.nanmin(g) < 0 < np.nanmax(g):
                 line = ax.contour(xs, ys, np.ma.masked_invalid(g), levels=[0.0], colors="m",
-                                  linewidths=1.6, linestyles="--")  # fmt: skip
+                                  linewidths=1.0 if paper else 1.6, linestyles="--")  # fmt: skip
         elif "omega_class" in ds.data_vars and quantity != "omega_class":
             oc, _ = map_slice(ds, x, y, "omega_class", _own(ds, "omega_class", select))
             o = np.asarray(oc.values, dtype=float)
             if np.nanmin(o) < 0.5 < np.nanmax(o):
                 line = ax.contour(xs, ys, np.ma.masked_invalid(o), levels=[0.5], colors="m",
-                                  linewidths=1.6, linestyles="--")  # fmt: skip
+                                  linewidths=1.0 if paper else 1.6, linestyles="--")  # fmt: skip
         if line is not None and line.allsegs and any(len(s) for s in line.allsegs[0]):
             from matplotlib.lines import Line2D
 
-            handles.append(Line2D([], [], color="m", ls="--", lw=1.6, label="<G1> = 0"))
-    if xlog:
-        ax.set_xscale("log")
-    if ylog:
-        ax.set_yscale("log")
+            handles.append(Line2D([], [], color="m", ls="--", lw=1.0 if paper else 1.6,
+                                  label="<G1> = 0"))  # fmt: skip
+    for log, axis in ((xlog, ax.xaxis), (ylog, ax.yaxis)):
+        if log:
+            _log_axis(ax, axis)
     ax.set_xlim(xe[0], xe[-1])
     ax.set_ylim(ye[0], ye[-1])
     ax.set_xlabel(_label(ds[x], short=paper))
