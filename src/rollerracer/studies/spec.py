@@ -12,6 +12,7 @@ A study is a TOML file::
     alpha = { linspace = [0.1, 1.0, 10] }       # or { linspace = { start, stop, num } }
     Omega = { logspace = [0.5, 2.0, 8] }        # geometric: start and stop are the END VALUES
     beta = [0.0, 1.5707963267948966]            # a list of values
+    "k1,k2" = [0.0, 0.1]                        # tied keys: k1 = k2 = the value at a point
     [design]                           # and/or a sampling design: one more dim, "sample"
     method = "sobol"                   # or "lhs" (scipy.stats.qmc), seeded
     n = 256
