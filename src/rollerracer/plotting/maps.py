@@ -22,6 +22,7 @@ import numpy as np
 
 from .._validate import finite_float
 from ..errors import InvalidParameterError
+from ..studies.spec import is_geometric
 
 __all__ = ["plot_map", "map_slice", "map_style", "axis_is_log", "check_title", "STYLES",
            "PAPER_SIZE"]  # fmt: skip
@@ -85,8 +86,6 @@ def check_title(title: str) -> str:
 def axis_is_log(ds, dim: str) -> bool:
     """Whether the study spaced ``dim`` geometrically: the coordinate's ``spacing``
     attribute, else (a store written before it) a list of values with a constant ratio."""
-    from ..studies.spec import is_geometric
-
     if dim not in ds.coords:
         return False
     spacing = ds[dim].attrs.get("spacing")
