@@ -10,6 +10,7 @@ it without the policy gives the same run (a test checks this).
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from typing import Any
 
 import numpy as np
@@ -44,11 +45,10 @@ def _measure(trajectory: Trajectory, gait: Any, decisions: int) -> Measurement:
     return Measurement(**row, gait=gait, decisions=decisions)
 
 
-def run_feedback(scenario: Scenario, times: np.ndarray, engine: Any,
-                 engine_options: dict[str, Any]) -> Trajectory:
-    """The run of a scenario whose control is a :class:`~rollerracer.controls.Feedback`."""
-    from .simulation import _run_segment
-
+def run_feedback(scenario: Scenario, times: np.ndarray,
+                 run_piece: Callable[[Any, State, np.ndarray, float], Trajectory]) -> Trajectory:
+    """The run of a scenario whose control is a :class:`~rollerracer.controls.Feedback`;
+    ``run_piece(control, state, times, t_start)`` is one engine run (simulate's)."""
     feedback: Feedback = scenario.control
     t, t_end = scenario.t0, scenario.t_end
     gaits, starts, blends = [feedback.initial], [0.0], [None]
@@ -63,7 +63,7 @@ def run_feedback(scenario: Scenario, times: np.ndarray, engine: Any,
         control = _schedule(gaits, starts, blends, end)
         inside = times[(times > t) & (times < t_next)]
         piece_times = np.concatenate([[t], inside, [t_next]])
-        piece = _run_segment(scenario, control, state, piece_times, engine, engine_options, t)
+        piece = run_piece(control, state, piece_times, t)
         pieces.append(piece)
         if t_next >= t_end:
             break

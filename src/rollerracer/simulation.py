@@ -24,9 +24,10 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from ._validate import finite_float, integer_at_least
-from .controls import shift_control
+from .controls import Feedback, shift_control
 from .engines import Engine, Problem, choose_engine, make_engine
 from .errors import IntegrationError, InvalidParameterError
+from .feedback_run import run_feedback
 from .model import Model
 from .params import PhysicalParams, ReducedParams
 from .scenario import Scenario
@@ -178,12 +179,9 @@ def run_scenario(scenario: Scenario, *, engine: str | Engine = "auto",
                  label: bool = True, **engine_options: Any) -> Trajectory:
     """The run of ``scenario`` (what :func:`simulate` does once it has a scenario)."""
     times = sample_times(scenario.t_end, samples, t_eval, scenario.t0)
-    from .controls import Feedback
-
     if isinstance(scenario.control, Feedback):
-        from .feedback_run import run_feedback
-
-        return run_feedback(scenario, times, engine, engine_options)
+        return run_feedback(scenario, times, lambda control, state, piece, start: _run_segment(
+            scenario, control, state, piece, engine, engine_options, start))
     trajectory = _run_segment(scenario, scenario.control, scenario.state, times, engine,
                               engine_options, scenario.t0)  # fmt: skip
     info = {**trajectory.info, "unit_system": scenario.units}

@@ -160,12 +160,6 @@ class AngleControl(ControlBase):
         """(centre, lo, hi): φ attains exactly [centre + lo, centre + hi] (None: not known)."""
         return None
 
-    def shifted(self, offset: float) -> AngleControl:
-        """The same motion started ``offset`` later: t -> φ(t + offset)."""
-        from .shift import ShiftedAngle
-
-        return ShiftedAngle(self, float(offset))
-
     @property
     def centre(self) -> float:
         """A mean angle (the origin of the rigorous range of φ, reduced modulo 2π there)."""
@@ -186,12 +180,6 @@ class TorqueControl(ControlBase):
     @abc.abstractmethod
     def torque(self, t: ArrayLike, phi: ArrayLike, dphi: ArrayLike) -> np.ndarray:
         """τ at (t, φ, φ'), vectorised over arrays of equal shape."""
-
-    def shifted(self, offset: float) -> TorqueControl:
-        """The same torque law started ``offset`` later: τ(t + offset, φ, φ')."""
-        from .shift import ShiftedTorque
-
-        return ShiftedTorque(self, float(offset))
 
 
 def register_control(cls: type[ControlBase]) -> type[ControlBase]:

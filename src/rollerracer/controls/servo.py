@@ -20,6 +20,7 @@ from .base import (
     is_angle_control,
     register_control,
 )
+from .shift import shift_control
 
 __all__ = ["Servo", "SERVO_KEYS"]
 
@@ -104,6 +105,4 @@ class Servo(TorqueControl):
 
     def shifted(self, offset: float) -> Servo:
         """The same servo tracking its reference started ``offset`` later."""
-        from .shift import shift_control
-
         return Servo(shift_control(self.reference, offset), self.kp, self.kd, self.torque_limit)
