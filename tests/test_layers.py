@@ -16,6 +16,7 @@ PACKAGE = Path(__file__).resolve().parents[1] / "src" / "rollerracer"
 #: lowest first; the first path component below rollerracer decides the layer
 LAYERS: tuple[tuple[str, ...], ...] = (
     ("errors", "_validate", "_version"),
+    ("numerics",),
     ("params", "control", "hinge_control", "state", "geometry", "symbolic", "friction"),
     ("io", "presets"),
     ("model",),

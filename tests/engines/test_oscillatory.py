@@ -221,7 +221,7 @@ def test_sample_paths_converge_in_the_laguerre_nodes(fig5, monkeypatch):
     engine = rule.partial(u, s)
     assert rule.fallbacks == 0
     p, w = np.polynomial.laguerre.laggauss(16)
-    monkeypatch.setattr(oscillatory, "_laguerre", lambda n: (p[p <= 40.0], w[p <= 40.0]))
+    monkeypatch.setattr(oscillatory, "gauss_laguerre", lambda n: (p[p <= 40.0], w[p <= 40.0]))
     finer = rule.partial(u, s)
     assert rule.fallbacks == 0
     assert np.all(np.abs(engine - finer) <= 1e-14 * stationary_scale(pm, u))

@@ -1,6 +1,6 @@
 """The shortcuts of the period map's series evaluation against the plain routes they replace.
 
-The periodic engine evaluates its Chebyshev series several at once (chebyshev_values), builds
+The periodic engine evaluates its Chebyshev series several at once (numerics.series_values), builds
 several interpolants from shared evaluations (chebyshev_many_on_period, the windows of the
 steepest-descent rule) and, at the output samples, uses re-expansions of Ia, Ib, K2 on the
 panels of the composite rule (panel_segment_integrals). Each is checked here against numpy's
@@ -17,12 +17,12 @@ import rollerracer as rr
 from rollerracer.engines.oscillatory import _interpolate_many
 from rollerracer.model import Model, period_map
 from rollerracer.model.period_map import (
-    chebyshev_interpolant,
     chebyshev_many_on_period,
     chebyshev_on_period,
-    chebyshev_values,
     phase_limit,
 )
+from rollerracer.numerics import interpolant as chebyshev_interpolant
+from rollerracer.numerics import series_values as chebyshev_values
 
 
 def _map(name):

@@ -47,14 +47,22 @@ from __future__ import annotations
 import functools
 import math
 from dataclasses import dataclass, field
+from typing import NamedTuple
 
 import numpy as np
 from numpy.polynomial import Chebyshev
-from numpy.polynomial.laguerre import laggauss
-from numpy.polynomial.legendre import leggauss
 
 from ..errors import RollerRacerError
-from ..model.period_map import chebyshev_interpolants, chebyshev_values
+from ..numerics import (
+    first_kind_coefficients,
+    first_kind_points,
+    gauss_laguerre,
+    gauss_legendre,
+    gauss_legendre_on,
+    interpolants,
+    series_values,
+    vandermonde,
+)
 
 __all__ = ["OscillatoryRule", "oscillatory_rule", "critical_points", "P_DECAY"]
 
@@ -85,26 +93,14 @@ def _interpolate_many(func, domains: np.ndarray, trim: float = 1e-17,
     """Chebyshev interpolants of F functions on W windows of the period: ``[w][f]`` series.
 
     ``func(t)`` takes points of shape (W, n), row w in window w, and returns the values of
-    shape (F, W, n). The period map's adaptive rule (:func:`chebyshev_interpolants`, the
+    shape (F, W, n). The period map's adaptive rule (:func:`numerics.interpolants`, the
     evaluations of a degree shared by all), with the degree budget :data:`_WINDOW_DEGREE` and
     a six-term tail (with the period map's eight terms the fig5 windows double their degree,
     34 -> 66 terms, and u_min, the speed from which the rule is used, doubles too:
     622 -> 1270).
     """
-    return chebyshev_interpolants(func, domains, trim=trim, degree=degree,
-                                  max_degree=_WINDOW_DEGREE, tail_terms=6)
-
-
-@functools.lru_cache(maxsize=4)
-def _laguerre(n: int) -> tuple[np.ndarray, np.ndarray]:
-    """Gauss-Laguerre nodes and weights on [0, inf), weight e^{-p} (cached)."""
-    return laggauss(n)
-
-
-@functools.lru_cache(maxsize=16)
-def _legendre(n: int) -> tuple[np.ndarray, np.ndarray]:
-    """Gauss-Legendre nodes and weights on [-1, 1] (cached: leggauss solves an eigenproblem)."""
-    return leggauss(n)
+    return interpolants(func, domains, trim=trim, degree=degree, max_degree=_WINDOW_DEGREE,
+                        tail_terms=6)
 
 
 def critical_points(pm, tol: float = 1e-6) -> tuple[np.ndarray, np.ndarray]:
@@ -213,7 +209,7 @@ def _newton(win: _Window, h, target, iterations: int = 3):
 
 
 #: Gauss-Legendre nodes in theta for the Taylor remainders (exact for K1'' of degree <= 32)
-_THETA = _legendre(17)
+_THETA = gauss_legendre_on(17, 0.0, 1.0)
 
 
 class _Local:
@@ -233,9 +229,7 @@ class _Local:
         self.win, self.c = win, c
         self.d2 = win.K1prime.deriv()
         self.m1 = float(win.K1prime(c))
-        x, w = _THETA
-        self.theta = 0.5 * (x + 1.0)
-        self.w = 0.5 * w
+        self.theta, self.w = _THETA
 
     def values(self, z):
         """(K1(c + z) - K1(c), K1'(c + z)) for complex z (any shape)."""
@@ -295,7 +289,7 @@ def _trace(win: _Window, c: float, stationary: bool, side: int, nu: int) -> _Pat
     _, lead = _start_guess(local, stationary, side, nu, 1.0)
     t_max = reach / abs(lead) if stationary else math.sqrt(reach * abs(local.m1))
     n = _PATH_NODES
-    x = np.cos(np.pi * (np.arange(n)[::-1] + 0.5) / n)  # ascending, t = 0 excluded
+    x = first_kind_points(n)  # ascending, t = 0 excluded
     for _attempt in range(10):
         t = 0.5 * t_max * (x + 1.0)
         z, _ = _start_guess(local, stationary, side, nu, t)
@@ -315,14 +309,23 @@ def _trace(win: _Window, c: float, stationary: bool, side: int, nu: int) -> _Pat
             h = c + z
             dh = 2j * nu * t / d1
             A, B = win.amplitudes(h)
-            GA = Chebyshev(_first_kind_coefficients(A * dh), domain=[0.0, t_max])
-            GB = Chebyshev(_first_kind_coefficients(B * dh), domain=[0.0, t_max])
+            GA = Chebyshev(first_kind_coefficients(A * dh), domain=[0.0, t_max])
+            GB = Chebyshev(first_kind_coefficients(B * dh), domain=[0.0, t_max])
             tail = max(float(np.max(np.abs(G.coef[-6:])) / np.max(np.abs(G.coef)))
                        for G in (GA, GB))
             if tail <= _PATH_TAIL:
                 return _Path(c, t_max, GA, GB, tail)
         t_max *= 0.7
     raise ValueError(f"steepest-descent path from {c} not traced")
+
+
+class _LogTable(NamedTuple):
+    """One log-u panel of the tables: its left end lo (in log|u|), the Chebyshev coefficients
+    of its rows (rows, terms) and their tail (the relative size of the last three)."""
+
+    lo: float
+    coef: np.ndarray
+    tail: float
 
 
 @dataclass(eq=False)
@@ -340,7 +343,10 @@ class OscillatoryRule:
     right: list  # _Path leaving c_j to the right (None for c = T)
     left: list  # _Path leaving c_j to the left (None for c = 0)
     u_min: float
-    _tables: dict = field(default_factory=dict)
+    #: log-panel k -> its table (built on demand: k grows with log |u|)
+    _tables: dict[int, _LogTable] = field(default_factory=dict)
+    #: k -> window k of the output samples (0 < k < _SAMPLE_WINDOWS)
+    _sample_window_cache: dict[int, _Window] = field(default_factory=dict)
     fallbacks: int = 0
 
     def __post_init__(self):
@@ -349,10 +355,8 @@ class OscillatoryRule:
     # --- the per-path Laplace integrals -----------------------------------------------------
     def _path_integrals(self, path: _Path, u: np.ndarray, nodes: int = _Q_NODES):
         """(int e^{-|u|t^2} A h' dt, int e^{-|u|t^2} B h' dt) for each u (|u| >= u_min)."""
-        x, w = _legendre(nodes)
-        qmax = math.sqrt(P_DECAY)
-        q = 0.5 * qmax * (x + 1.0)
-        w = 0.5 * qmax * w * np.exp(-q * q)
+        q, w = gauss_legendre_on(nodes, 0.0, math.sqrt(P_DECAY))
+        w = w * np.exp(-q * q)
         root = np.sqrt(np.abs(u))[:, None]
         t = q[None, :] / root
         return path.GA(t) @ w / root[:, 0], path.GB(t) @ w / root[:, 0]
@@ -369,7 +373,7 @@ class OscillatoryRule:
         return GR, GL
 
     # --- tabulation in log u ------------------------------------------------------------------
-    def _table(self, k: int):
+    def _table(self, k: int) -> _LogTable:
         """Log-panel k of the tables: (lo, coefficients, tail), cached.
 
         Rows of the coefficients (Chebyshev in log|u| over [lo, lo + _LOG_PANEL]) are
@@ -377,14 +381,12 @@ class OscillatoryRule:
         """
         if k not in self._tables:
             lo = math.log(self.u_min) + k * _LOG_PANEL
-            n = _LOG_DEGREE + 1
-            theta = np.pi * (np.arange(n) + 0.5) / n
-            ell = lo + 0.5 * _LOG_PANEL * (np.cos(theta) + 1.0)
+            ell = lo + 0.5 * _LOG_PANEL * (first_kind_points(_LOG_DEGREE + 1) + 1.0)
             GR, GL = self._critical_values(self.nu * np.exp(ell))
             vals = np.concatenate([GR, GL, GR - GL]) * np.exp(-0.5 * ell)
-            cf = _first_kind_coefficients(vals[:, ::-1])
+            cf = first_kind_coefficients(vals)
             tail = float(np.max(np.abs(cf[:, -3:])) / max(np.max(np.abs(cf)), 1e-300))
-            self._tables[k] = (lo, cf, tail)
+            self._tables[k] = _LogTable(lo, cf, tail)
         return self._tables[k]
 
     def _tabulated(self, u: np.ndarray, rows: slice) -> np.ndarray:
@@ -398,8 +400,8 @@ class OscillatoryRule:
             lo, cf, _ = self._table(int(kp))
             cf = cf[rows]
             x = 2.0 * (ell[idx] - lo) / _LOG_PANEL - 1.0
-            V = np.polynomial.chebyshev.chebvander(x, cf.shape[1] - 1)
-            vals = (V @ cf.real.T + 1j * (V @ cf.imag.T)).T * np.exp(0.5 * ell[idx])
+            V = vandermonde(x, cf.shape[1])
+            vals = (cf.real @ V + 1j * (cf.imag @ V)) * np.exp(0.5 * ell[idx])
             if out is None:
                 out = np.empty((vals.shape[0], u.size), complex)
             out[:, idx] = vals
@@ -407,8 +409,7 @@ class OscillatoryRule:
 
     def table_tail(self) -> float:
         """Largest relative size of the last Chebyshev coefficients of the tables built so far."""
-        return max((t[2] for key, t in self._tables.items() if isinstance(key, int)),
-                   default=0.0)
+        return max((t.tail for t in self._tables.values()), default=0.0)
 
     # --- the integrals ------------------------------------------------------------------------
     def full(self, u, tabulated: bool = True) -> np.ndarray:
@@ -486,7 +487,7 @@ class OscillatoryRule:
         window (or Newton fails) the piece is done by composite Gauss-Legendre on the real axis
         instead; ``self.fallbacks`` counts those.
         """
-        p, w = _laguerre(_SAMPLE_NODES)
+        p, w = gauss_laguerre(_SAMPLE_NODES)
         out = np.empty(u.size, complex)
         which = np.rint(s / (self.pm.period / _SAMPLE_WINDOWS)).astype(np.int64)
         bad = np.zeros(u.size, bool)
@@ -496,7 +497,7 @@ class OscillatoryRule:
             sk, uk = s[idx], u[idx]
             tau = p[None, :] / np.abs(uk)[:, None]
             # a few values per sample: the four series in one stacked evaluation
-            k1s, d1, d2, d3 = chebyshev_values(win.taylor, sk)[:, :, None]
+            k1s, d1, d2, d3 = series_values(win.taylor, sk)[:, :, None]
             d2, d3 = d2 / 2.0, d3 / 6.0
             # z = y/d1 - d2 y^2/d1^3 + (2 d2^2 - d1 d3) y^3/d1^5 with y = i nu tau imaginary
             h = (sk[:, None] + d2 * tau**2 / d1**3) + 1j * self.nu * (
@@ -544,8 +545,7 @@ class OscillatoryRule:
         """:meth:`_sample_window` of each k in ``ks``; the missing ones are built together."""
         ks = [int(k) for k in ks]
         missing = sorted({k for k in ks if 0 < k < _SAMPLE_WINDOWS}
-                         - {key[1] for key in self._tables
-                            if isinstance(key, tuple) and key[0] == "sample-window"})
+                         - set(self._sample_window_cache))
         if missing:
             pm = self.pm
             step = pm.period / _SAMPLE_WINDOWS
@@ -557,12 +557,12 @@ class OscillatoryRule:
             rows = _interpolate_many(lambda t: np.stack([f(t) for f in funcs]), domains,
                                      trim=1e-15, degree=16)
             for k, row in zip(missing, rows, strict=True):
-                self._tables[("sample-window", k)] = _Window(k * step, step, *row)
+                self._sample_window_cache[k] = _Window(k * step, step, *row)
         return [self.windows[0] if k == 0 else self.windows[-1] if k == _SAMPLE_WINDOWS
-                else self._tables[("sample-window", k)] for k in ks]
+                else self._sample_window_cache[k] for k in ks]
 
 
-_GAUSS_NEAR = _legendre(32)
+_GAUSS_NEAR = gauss_legendre(32)
 
 
 def _gauss(pm, u, a, b, panels: int = 2) -> np.ndarray:
@@ -587,26 +587,6 @@ def _gauss_near(win: _Window, u, a, b) -> np.ndarray:
     A, B = win.amplitudes(s)
     f = np.exp(1j * u[:, None] * win.K1(s)) * (u[:, None] * A + B)
     return (f @ w) * half
-
-
-def _first_kind_coefficients(values: np.ndarray) -> np.ndarray:
-    """Chebyshev coefficients of the interpolant through values at the first-kind points
-    cos(pi (j + 1/2) / n), given in ascending order of the point (last axis)."""
-    n = values.shape[-1]
-    theta = np.pi * (np.arange(n)[::-1] + 0.5) / n  # ascending points
-    coef = (values @ np.cos(np.outer(np.arange(n), theta)).T) * (2.0 / n)
-    coef[..., 0] *= 0.5
-    return coef
-
-
-def _clenshaw(coef: np.ndarray, x: np.ndarray) -> np.ndarray:
-    """sum_k coef[:, k] T_k(x) for each row of coef (rows: functions; x: points)."""
-    b1 = np.zeros((coef.shape[0], x.size), complex)
-    b2 = np.zeros_like(b1)
-    x2 = 2.0 * x
-    for k in range(coef.shape[1] - 1, 0, -1):
-        b1, b2 = coef[:, k : k + 1] + x2 * b1 - b2, b1
-    return coef[:, :1] + x * b1 - b2
 
 
 def _half_widths(c: np.ndarray, stationary: np.ndarray, period: float) -> np.ndarray:
@@ -693,9 +673,7 @@ def oscillatory_rule(pm, nu: int = 1) -> OscillatoryRule | None:
 
 def _modulus_scale(pm, u) -> np.ndarray:
     """int_0^T |E (u + Ib)| ds, the scale of the composite rule's tolerance, for each u."""
-    x, w = _legendre(64)
-    s = 0.5 * pm.period * (x + 1.0)
-    w = 0.5 * pm.period * w
+    s, w = gauss_legendre_on(64, 0.0, pm.period)
     E, Ib = np.exp(pm.Ia(s)), pm.Ib(s)
     return np.abs(np.asarray(u, dtype=float)[:, None] + Ib[None, :]) @ (E * w)
 
@@ -799,6 +777,6 @@ class SpeedSplit:
         for rule in self.rules.values():
             if rule is not None:
                 paths = sum(p is not None for p in rule.right + rule.left)
-                tables = sum(isinstance(k, int) for k in rule._tables)
+                tables = len(rule._tables)
                 total += paths * (_PATH_NODES + tables * (_LOG_DEGREE + 1) * _Q_NODES)
         return total

@@ -51,7 +51,8 @@ import numpy as np
 
 from ..errors import BudgetError
 from ..model import PANEL_NODES, PeriodMap, period_map
-from ..model.period_map import chebyshev_values, phase_limit
+from ..model.period_map import phase_limit
+from ..numerics import series_values as chebyshev_values
 from ..trajectory import Trajectory
 from .base import Engine, Problem, register_engine
 from .ode import AUTO_PERIODIC_AFTER, check_budget, check_tolerances

@@ -27,32 +27,38 @@ from __future__ import annotations
 
 import functools
 import math
+from collections.abc import Callable
 from dataclasses import dataclass, field
+from typing import NamedTuple
 
 import numpy as np
 from numpy.polynomial import Chebyshev
-from numpy.polynomial.chebyshev import chebpts1, chebvander
-from numpy.polynomial.legendre import leggauss
 
 from ..control import Control
 from ..errors import InvalidParameterError, RollerRacerError
+from ..numerics import (
+    BoundedCache,
+    first_kind_coefficients,
+    first_kind_points,
+    gauss_legendre,
+    gauss_legendre_on,
+    interpolants,
+    series_values,
+    vandermonde,
+)
 from . import kinematics
 from .model import Model
 
 __all__ = ["PeriodMap", "period_map", "PANEL_NODES", "panel_kappa", "phase_limit",
-           "chebyshev_interpolant", "chebyshev_interpolants", "chebyshev_on_period",
-           "chebyshev_values"]
+           "chebyshev_on_period", "chebyshev_many_on_period", "MAX_DEGREE"]
 
 #: the largest Chebyshev degree of a one-period interpolant (the work budget of the period map)
 MAX_DEGREE = 4096
 
 #: Gauss-Legendre nodes per panel of the composite rule for the oscillatory integrals
 PANEL_NODES = 24
-_PANEL_RULE = leggauss(PANEL_NODES)
 #: fraction of the largest admissible panel phase actually used (margin for the non-linear phase)
 _PANEL_SAFETY = 0.75
-#: the window of numpy's Chebyshev series
-_WINDOW = (-1.0, 1.0)
 
 
 def panel_kappa(tol: float) -> float:
@@ -71,12 +77,6 @@ def panel_kappa(tol: float) -> float:
 _KAPPA_1E13 = {8: 2.05, 12: 5.6, 16: 10.1, 20: 15.3, 24: 20.8}
 
 
-@functools.lru_cache(maxsize=16)
-def _gauss_legendre(nodes: int) -> tuple[np.ndarray, np.ndarray]:
-    """leggauss(nodes), cached (it solves an eigenvalue problem)."""
-    return leggauss(nodes)
-
-
 def phase_limit(tol: float, nodes: int = PANEL_NODES) -> float:
     """The phase kappa that a panel of ``nodes`` Gauss-Legendre points may carry at ``tol``.
 
@@ -86,128 +86,71 @@ def phase_limit(tol: float, nodes: int = PANEL_NODES) -> float:
     return _PANEL_SAFETY * panel_kappa(tol) * _KAPPA_1E13[nodes] / _KAPPA_1E13[PANEL_NODES]
 
 
-def chebyshev_values(series, x) -> np.ndarray:
-    """The values of several Chebyshev series of one domain at the points x: (len(series),
-    *x.shape).
-
-    numpy's recurrence (Chebyshev.__call__) run once on the stacked coefficients (the shorter
-    series padded with zeros, which leave the recurrence exact): the same values, bitwise,
-    for a quarter of the calls, which is what counts on small arrays.
-    """
-    off, scl = np.polynomial.polyutils.mapparms(series[0].domain, series[0].window)
-    x = off + scl * np.asarray(x)
-    size = max(f.coef.size for f in series)
-    c = np.zeros((size, len(series)))
-    for k, f in enumerate(series):
-        c[: f.coef.size, k] = f.coef
-    c = c.reshape(c.shape + (1,) * x.ndim)
-    if size == 1:
-        return c[0] + 0.0 * x
-    if size == 2:
-        return c[0] + c[1] * x
-    x2 = 2.0 * x
-    c0, c1 = c[-2], c[-1]
-    for i in range(3, size + 1):
-        c0, c1 = c[-i] - c1, c0 + c1 * x2
-    return c0 + c1 * x
+def _on_period(func, period: float, tol: float, max_degree: int) -> list[Chebyshev]:
+    """numerics.interpolants of the functions ``func(t)`` returns on [0, period], with the
+    period map's messages: an overflow is an InvalidParameterError, an unresolved function
+    a RollerRacerError that names the degree budget."""
+    try:
+        return interpolants(lambda t: [np.asarray(v)[None] for v in func(t[0])],
+                            [(0.0, period)], tol, max_degree=max_degree)[0]
+    except InvalidParameterError as exc:
+        raise InvalidParameterError(
+            "the equations overflow over one period (a coefficient or the solution is not "
+            f"finite: {exc}): the parameters or the control are too extreme for the period map"
+        ) from None
+    except RollerRacerError as exc:
+        raise RollerRacerError(
+            f"the coefficients over one period are not resolved ({exc}): the control varies "
+            "too fast or S1 comes too close to zero"
+        ) from None
 
 
-def chebyshev_interpolant(func, lo: float, hi: float, tol: float = 2e-14, *, degree: int = 32,
-                          trim: float = 1e-17, max_degree: int = MAX_DEGREE,
-                          tail_terms: int = 8) -> Chebyshev:
-    """Chebyshev interpolant of ``func`` on [lo, hi], degree doubled from ``degree`` until
-    converged, without its trailing coefficients below ``trim`` of the largest.
-
-    Converged means the last ``tail_terms`` coefficients are below ``tol`` relative to the
-    largest (fewer terms may stop at a lower degree: the steepest-descent windows use six), or
-    have reached the round-off plateau: below 1e-11 and no longer falling when the degree is
-    doubled (functions of phi near a multiple of pi carry a relative round-off well above
-    1e-16, so a fixed ``tol`` alone would double the degree to the budget for nothing).  The
-    degree budget ``max_degree`` bounds the work (RollerRacerError if the tail is still above
-    1e-10 there); non-finite values (an overflow of the coefficients) are refused at once
-    (InvalidParameterError).
-    """
-    return chebyshev_interpolants(lambda t: np.asarray(func(t[0]))[None, None], [(lo, hi)],
-                                  tol, degree=degree, trim=trim, max_degree=max_degree,
-                                  tail_terms=tail_terms)[0][0]
+def chebyshev_on_period(func: Callable[[np.ndarray], np.ndarray], period: float,
+                        tol: float = 2e-14, max_degree: int = MAX_DEGREE) -> Chebyshev:
+    """Chebyshev interpolant of ``func`` on [0, period] (:func:`numerics.interpolant`, the
+    degree budget :data:`MAX_DEGREE`)."""
+    return _on_period(lambda t: (func(t),), period, tol, max_degree)[0]
 
 
-def chebyshev_interpolants(func, domains, tol: float = 2e-14, *, degree: int = 32,
-                           trim: float = 1e-17, max_degree: int = MAX_DEGREE,
-                           tail_terms: int = 8) -> list[list[Chebyshev]]:
-    """:func:`chebyshev_interpolant` of F functions on W intervals at once: ``[w][f]``.
-
-    ``func(t)`` takes points of shape (W, n), row w in interval ``domains[w]``, and returns
-    the values (F, W, n) (or anything that broadcasts to it): functions that share their work,
-    e.g. the coefficients of (2.6) from one evaluation of the model. Each function on each
-    interval gets the series that :func:`chebyshev_interpolant` would give it alone (the same
-    degrees tried, numpy's Chebyshev.interpolate products: bitwise the same series); the
-    evaluations of a degree are shared.
-    """
-    domains = [tuple(float(v) for v in d) for d in domains]
-    done: dict[tuple[int, int], Chebyshev] = {}
-    previous: dict[tuple[int, int], tuple[Chebyshev, float]] = {}
-    count = None
-    while True:
-        x = chebpts1(degree + 1)
-        vander = chebvander(x, degree).T
-        points = np.stack([np.polynomial.polyutils.mapdomain(x, _WINDOW, d) for d in domains])
-        with np.errstate(all="ignore"):
-            values = func(points)
-        count = len(values)
-        for w, domain in enumerate(domains):
-            for k in range(count):
-                if (w, k) in done:
-                    continue
-                with np.errstate(all="ignore"):
-                    c = np.dot(vander, np.broadcast_to(values[k], points.shape)[w])
-                c[0] /= degree + 1
-                c[1:] /= 0.5 * (degree + 1)
-                series = Chebyshev(c, domain=list(domain))
-                coef = np.abs(series.coef)
-                if not np.all(np.isfinite(coef)):
-                    raise InvalidParameterError(
-                        "the equations overflow over one period (a coefficient or the solution "
-                        "is not finite): the parameters or the control are too extreme for the "
-                        "period map"
-                    )
-                scale = max(coef.max(), 1e-300)
-                tail = coef[-tail_terms:].max() / scale
-                last = previous.get((w, k))
-                if tail <= tol:
-                    done[(w, k)] = series.trim(trim * scale)
-                elif last is not None and tail <= 1e-11 and tail > 0.25 * last[1]:
-                    done[(w, k)] = last[0].trim(trim * scale)  # round-off plateau
-                elif 2 * degree > max_degree:
-                    if tail > 1e-10:
-                        raise RollerRacerError(
-                            f"the coefficients over one period are not resolved by {degree} "
-                            f"Chebyshev terms (the degree budget {max_degree}; relative tail "
-                            f"{tail:.1e}): the control varies too fast or S1 comes too close "
-                            "to zero"
-                        )
-                    done[(w, k)] = series.trim(trim * scale)
-                else:
-                    previous[(w, k)] = (series, tail)
-        if len(done) == len(domains) * count:
-            return [[done[(w, k)] for k in range(count)] for w in range(len(domains))]
-        degree *= 2
-
-
-def chebyshev_on_period(func, period: float, tol: float = 2e-14,
-                        max_degree: int = MAX_DEGREE) -> Chebyshev:
-    """Chebyshev interpolant of ``func`` on [0, period] (:func:`chebyshev_interpolant`)."""
-    return chebyshev_interpolant(func, 0.0, period, tol, max_degree=max_degree)
-
-
-def chebyshev_many_on_period(func, count: int, period: float,
+def chebyshev_many_on_period(func: Callable[[np.ndarray], tuple], count: int, period: float,
                              tol: float = 2e-14) -> list[Chebyshev]:
     """:func:`chebyshev_on_period` of ``count`` functions that ``func(t)`` evaluates together
-    (:func:`chebyshev_interpolants` on [0, period])."""
-    series = chebyshev_interpolants(lambda t: [np.asarray(v)[None] for v in func(t[0])],
-                                    [(0.0, period)], tol)[0]
+    (their evaluations shared; each gets the series it would get alone)."""
+    series = _on_period(func, period, tol, MAX_DEGREE)
     assert len(series) == count
     return series
+
+
+#: how many panel counts keep their node tables (and their re-expanded series) per period map
+PANEL_TABLES = 128
+#: how many tolerances keep their calibrated minimum panel count per period map
+TOLERANCE_TABLES = 16
+
+
+class PanelData(NamedTuple):
+    """The composite rule's nodes s and weights on [0, T], and E, Ib, K1, K2 at the nodes."""
+
+    s: np.ndarray
+    weights: np.ndarray
+    E: np.ndarray
+    Ib: np.ndarray
+    K1: np.ndarray
+    K2: np.ndarray
+
+
+@dataclass(eq=False)
+class _Tables:
+    """The computed tables of one PeriodMap, one typed store per kind, each with its bound."""
+
+    #: panel count -> the composite rule's node tables
+    panels: BoundedCache[int, PanelData] = field(
+        default_factory=lambda: BoundedCache(PANEL_TABLES))
+    #: panel count -> Ia, Ib, K2 re-expanded on the panels (None: not worth it)
+    local: BoundedCache[int, np.ndarray | None] = field(
+        default_factory=lambda: BoundedCache(PANEL_TABLES))
+    #: tolerance -> the panels that resolve the non-oscillatory part alone
+    min_panels: BoundedCache[float, int] = field(
+        default_factory=lambda: BoundedCache(TOLERANCE_TABLES))
 
 
 @dataclass(frozen=True, eq=False)
@@ -225,7 +168,8 @@ class PeriodMap:
     h: Chebyshev
     K1: Chebyshev
     K2: Chebyshev
-    _cache: dict = field(default_factory=dict, init=False, repr=False, compare=False)
+    _tables: _Tables = field(default_factory=lambda: _Tables(), init=False, repr=False,
+                             compare=False)
 
     # --- one-period constants ---------------------------------------------------------------
     @property
@@ -322,13 +266,15 @@ class PeriodMap:
     # of panels that resolves the non-oscillatory part alone (calibrated once at u = 0).
     def phase_rates(self) -> tuple[float, float]:
         """(r1, r2): bounds of |K1'| = |g E| and |K2'| = |g E Ib + h| over a period."""
-        if "rates" not in self._cache:
-            # K1' = g E and K2' = g E Ib + h are the series that K1, K2 integrate
-            s = np.linspace(0.0, self.period, 4097)
-            k1 = np.abs(self.K1.deriv()(s))
-            k2 = np.abs(self.K2.deriv()(s))
-            self._cache["rates"] = (1.02 * float(k1.max()), 1.02 * float(k2.max()))
-        return self._cache["rates"]
+        return self._phase_rates
+
+    @functools.cached_property
+    def _phase_rates(self) -> tuple[float, float]:
+        # K1' = g E and K2' = g E Ib + h are the series that K1, K2 integrate
+        s = np.linspace(0.0, self.period, 4097)
+        k1 = np.abs(self.K1.deriv()(s))
+        k2 = np.abs(self.K2.deriv()(s))
+        return 1.02 * float(k1.max()), 1.02 * float(k2.max())
 
     def panel_count(self, u, tol: float = 1e-13) -> np.ndarray:
         """Number of panels of the composite rule for periods started with v1 = u."""
@@ -339,40 +285,38 @@ class PeriodMap:
         return (need + self._min_panels(tol)).astype(np.int64)
 
     def _min_panels(self, tol: float) -> int:
-        key = ("min_panels", float(tol))
-        if key not in self._cache:
-            scale = self._abs_integral()
-            reference = self.panel_integrals(np.zeros(1), 16).sum()
-            panels = 1
-            while panels < 16:
-                value = self.panel_integrals(np.zeros(1), panels).sum()
-                if abs(value - reference) <= tol * scale:
-                    break
-                panels += 1
-            self._cache[key] = panels
-        return self._cache[key]
+        """Panels that integrate the non-oscillatory part (u = 0) to ``tol`` (cached per tol)."""
+        return self._tables.min_panels.get(float(tol), lambda: self._calibrate_panels(tol))
+
+    def _calibrate_panels(self, tol: float) -> int:
+        scale = self._abs_integral()
+        reference = self.panel_integrals(np.zeros(1), 16).sum()
+        panels = 1
+        while panels < 16:
+            value = self.panel_integrals(np.zeros(1), panels).sum()
+            if abs(value - reference) <= tol * scale:
+                break
+            panels += 1
+        return panels
 
     def _abs_integral(self) -> float:
         """int_0^T |E (u + Ib)| at u = 0 plus T (a scale for the absolute tolerance)."""
         s, w, E, Ib, _, _ = self._panel_data(16)
         return float(np.abs(E * Ib) @ w) + self.period
 
-    def _panel_data(self, panels: int):
-        """Nodes, weights and E, Ib, K1, K2 at the nodes of the composite rule (cached)."""
-        key = ("panels", int(panels))
-        if key not in self._cache:
-            x, w = _PANEL_RULE
-            h = self.period / panels
-            left = h * np.arange(panels)
-            s = (left[:, None] + 0.5 * h * (x[None, :] + 1.0)).ravel()
-            weights = np.tile(0.5 * h * w, panels)
-            Ia, Ib, K1, K2 = chebyshev_values((self.Ia, self.Ib, self.K1, self.K2), s)
-            data = (s, weights, np.exp(Ia), Ib, K1, K2)
-            if len(self._cache) > 256:  # bound the cache (many distinct panel counts)
-                for k in [k for k in self._cache if k[0] in ("panels", "local")][:128]:
-                    del self._cache[k]
-            self._cache[key] = data
-        return self._cache[key]
+    def _panel_data(self, panels: int) -> PanelData:
+        """Nodes, weights and E, Ib, K1, K2 at the nodes of the composite rule (cached: the
+        last :data:`PANEL_TABLES` panel counts)."""
+        return self._tables.panels.get(int(panels), lambda: self._compute_panel_data(panels))
+
+    def _compute_panel_data(self, panels: int) -> PanelData:
+        x, w = gauss_legendre(PANEL_NODES)
+        h = self.period / panels
+        left = h * np.arange(panels)
+        s = (left[:, None] + 0.5 * h * (x[None, :] + 1.0)).ravel()
+        weights = np.tile(0.5 * h * w, panels)
+        Ia, Ib, K1, K2 = series_values((self.Ia, self.Ib, self.K1, self.K2), s)
+        return PanelData(s, weights, np.exp(Ia), Ib, K1, K2)
 
     def panel_integrals(self, u, panels: int) -> np.ndarray:
         """W(u; panel) for each of ``panels`` equal panels of [0, T]: shape (len(u), panels)."""
@@ -389,7 +333,7 @@ class PeriodMap:
         (round-off of the interpolation; a third fewer terms, a change below 1e-16 relative).
         """
         u, a, b = (np.atleast_1d(np.asarray(v, dtype=float)) for v in (u, a, b))
-        x, w = _gauss_legendre(nodes)
+        x, w = gauss_legendre(nodes)
         half = 0.5 * (b - a)
         s = a[:, None] + half[:, None] * (x[None, :] + 1.0)
         Ia, Ib, K1, K2 = self._short_series()
@@ -399,11 +343,12 @@ class PeriodMap:
 
     def _short_series(self) -> tuple[Chebyshev, ...]:
         """Ia, Ib, K1, K2 without their coefficients below 1e-16 of the largest (cached)."""
-        if "short" not in self._cache:
-            self._cache["short"] = tuple(
-                f.trim(1e-16 * float(np.max(np.abs(f.coef)))) for f in
-                (self.Ia, self.Ib, self.K1, self.K2))
-        return self._cache["short"]
+        return self._short
+
+    @functools.cached_property
+    def _short(self) -> tuple[Chebyshev, ...]:
+        return tuple(f.trim(1e-16 * float(np.max(np.abs(f.coef))))
+                     for f in (self.Ia, self.Ib, self.K1, self.K2))
 
     def _local_series(self, panels: int) -> np.ndarray | None:
         """Ia, Ib, K2 re-expanded on each of ``panels`` equal panels (cached), or None.
@@ -417,26 +362,23 @@ class PeriodMap:
         re-expanded). None where the panels are too long for the re-expansion to pay (a
         degree above 40).
         """
-        key = ("local", int(panels))
-        if key not in self._cache:
-            Ia, Ib, _, K2 = self._short_series()
-            funcs = (Ia, Ib, K2)
-            scale = np.array([np.max(np.abs(f.coef)) for f in funcs])[:, None, None]
-            n = 49
-            x = chebpts1(n)
-            h = self.period / panels
-            points = (h * (np.arange(panels)[:, None] + 0.5 * (x[None, :] + 1.0))).ravel()
-            values = chebyshev_values(funcs, points).reshape(3, panels, n)
-            coef = values @ (chebvander(x, n - 1) * (2.0 / n))  # (3, panels, n)
-            coef[..., 0] *= 0.5
-            big = np.flatnonzero(np.max(np.abs(coef) / scale, axis=(0, 1)) > 1e-14)
-            degree = int(big[-1]) if big.size else 0
-            if degree > 40:
-                self._cache[key] = None
-            else:
-                self._cache[key] = np.ascontiguousarray(
-                    coef[..., : degree + 1].transpose(1, 0, 2))
-        return self._cache[key]
+        return self._tables.local.get(int(panels), lambda: self._re_expand(panels))
+
+    def _re_expand(self, panels: int) -> np.ndarray | None:
+        Ia, Ib, _, K2 = self._short_series()
+        funcs = (Ia, Ib, K2)
+        scale = np.array([np.max(np.abs(f.coef)) for f in funcs])[:, None, None]
+        n = 49
+        x = first_kind_points(n)
+        h = self.period / panels
+        points = (h * (np.arange(panels)[:, None] + 0.5 * (x[None, :] + 1.0))).ravel()
+        values = series_values(funcs, points).reshape(3, panels, n)
+        coef = first_kind_coefficients(values)  # (3, panels, n)
+        big = np.flatnonzero(np.max(np.abs(coef) / scale, axis=(0, 1)) > 1e-14)
+        degree = int(big[-1]) if big.size else 0
+        if degree > 40:
+            return None
+        return np.ascontiguousarray(coef[..., : degree + 1].transpose(1, 0, 2))
 
     def panel_segment_integrals(self, u, lo, hi, panel, panels: int, nodes) -> np.ndarray:
         """W(u; lo, hi) for segments inside panel ``panel`` of the ``panels`` equal panels.
@@ -459,7 +401,7 @@ class PeriodMap:
         for n in np.flatnonzero(counts):
             k = order[start : start + counts[n]]
             start += counts[n]
-            x, w = _gauss_legendre(int(n))
+            x, w = gauss_legendre(int(n))
             half = 0.5 * (hi[k] - lo[k])
             s = lo[k, None] + half[:, None] * (x[None, :] + 1.0)  # (segments, n)
             if local is None:
@@ -519,9 +461,7 @@ class PeriodMap:
         if s is not None:
             raise RollerRacerError("give nodes or s to displacement, not both")
         u = np.atleast_1d(np.asarray(u, dtype=float))
-        x, w = leggauss(nodes)
-        s = 0.5 * self.period * (x + 1.0)
-        w = 0.5 * self.period * w
+        s, w = gauss_legendre_on(nodes, 0.0, self.period)
         E, Ib, K1, K2 = np.exp(self.Ia(s)), self.Ib(s), self.K1(s), self.K2(s)
         g, h = self.g(s), self.h(s)
         v1 = E[None, :] * (u[:, None] + Ib[None, :])
@@ -539,17 +479,8 @@ class PeriodMap:
 def _panel_values(coef: np.ndarray, panel: np.ndarray, h: float, s: np.ndarray):
     """The rows of ``coef`` (panels, functions, terms: Chebyshev series on the panels of
     width h) at the points s (one row of points per entry of ``panel``, sorted by panel)."""
-    terms = coef.shape[2]
-    y = ((s - h * (panel[:, None] + 0.5)) * (2.0 / h)).ravel()
-    vander = np.empty((terms, y.size))
-    vander[0] = 1.0
-    if terms > 1:
-        vander[1] = y
-    y2 = 2.0 * y
-    for j in range(2, terms):
-        np.multiply(y2, vander[j - 1], out=vander[j])
-        vander[j] -= vander[j - 2]
-    values = np.empty((coef.shape[1], y.size))
+    vander = vandermonde((s - h * (panel[:, None] + 0.5)) * (2.0 / h), coef.shape[2])
+    values = np.empty((coef.shape[1], vander.shape[1]))
     width = s.shape[1]
     edges = np.flatnonzero(np.diff(panel)) + 1
     for a, b in zip(np.r_[0, edges], np.r_[edges, panel.size], strict=True):
