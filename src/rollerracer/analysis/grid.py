@@ -63,6 +63,7 @@ import numpy as np
 from ..control import Control, Fourier, Harmonic
 from ..errors import InvalidParameterError
 from ..model import PARAMETER_ORDER, Model, kinematics
+from ..model.model import check_period
 from ..params import ReducedParams
 
 __all__ = [
@@ -563,6 +564,7 @@ class _ControlOnGrid:
 
     def __init__(self, control: Control, nodes: int):
         T = float(control.period)
+        check_period(T, control)
         self.T = T
         self.nodes = nodes
         self.t = T * np.arange(nodes) / nodes
@@ -589,6 +591,8 @@ def _sample_controls(controls: GridControl, nodes: int) -> _Sampled:
     phi, d1, d2 = _fourier_values(controls.a0, controls.cos, controls.sin, theta)
     T = 2.0 * np.pi / omega
     k = np.arange(1, nodes // 2)
+    for Omega in np.unique(omega):  # the period rule of Model.check_control, per frequency
+        check_period(float(2.0 * np.pi / Omega), f"Omega = {float(Omega)!r}")
     return _Sampled(T, T * (np.arange(nodes) / nodes), phi, omega * d1, omega**2 * d2,
                     omega * k, nodes, phi, None)  # fmt: skip
 
@@ -695,7 +699,7 @@ def _chunk(params: GridParams, c: _Sampled, wanted, tol):
     converged = np.ones(a.shape[0], dtype=bool)
     tail = slice(max(1, (3 * N) // 8), N // 2)
     for spectrum in (ahat, qhat, gphat):
-        mag2 = spectrum.real**2 + spectrum.imag**2
-        top = np.maximum(mag2.max(axis=1), 1e-300)
-        converged &= mag2[:, tail].max(axis=1) <= tol * tol * top
+        mag = np.abs(spectrum)  # the modulus without squaring: no overflow at large Omega
+        top = np.maximum(mag.max(axis=1), 1e-150)
+        converged &= mag[:, tail].max(axis=1) <= tol * top
     return {q: result[q] for q in wanted}, ok, converged

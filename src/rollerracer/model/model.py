@@ -49,6 +49,17 @@ _MAX_REFINE = 60
 _MAX_PANELS = 1 << 16
 
 
+def check_period(period: float, source: object) -> None:
+    """Refuse a period outside :data:`PERIOD_RANGE` (InvalidParameterError quoting it and the
+    control or frequency ``source`` it comes from): T^2 and 1/T^2 must stay finite."""
+    if not PERIOD_RANGE[0] <= period <= PERIOD_RANGE[1]:
+        raise InvalidParameterError(
+            f"the period of the control must lie in [{PERIOD_RANGE[0]:g}, "
+            f"{PERIOD_RANGE[1]:g}] (its square and inverse must stay finite), got "
+            f"{period!r} from {source!r}"
+        )
+
+
 class PhiCoefficients(NamedTuple):
     """The phi-only factors: A = phi' Abar, B = phi'' Bdd + phi'^2 Bd2, C, D = phi' Dbar."""
 
@@ -219,12 +230,7 @@ class Model:
                 f"{max(len(control.cos), len(control.sin))}"
             )
         period = float(control.period)
-        if not PERIOD_RANGE[0] <= period <= PERIOD_RANGE[1]:
-            raise InvalidParameterError(
-                f"the period of the control must lie in [{PERIOD_RANGE[0]:g}, "
-                f"{PERIOD_RANGE[1]:g}] (its square and inverse must stay finite), got "
-                f"{period!r} from {control!r}"
-            )
+        check_period(period, control)
         t = np.linspace(0.0, period, samples + 1)
         try:
             with np.errstate(all="ignore"):
