@@ -60,6 +60,7 @@ def check_tolerances(rtol: float, atol: float | None = None) -> tuple[float, flo
     rtol = finite_float("rtol", rtol)
     if not 0 < rtol < 1:
         raise InvalidParameterError(f"rtol must lie in (0, 1), got {rtol!r}")
+    rtol = max(rtol, 100 * float(np.finfo(float).eps))  # solve_ivp's floor (else it warns)
     if atol is not None:
         atol = finite_float("atol", atol)
         if not atol > 0:

@@ -503,18 +503,21 @@ class OscillatoryRule:
             h = (sk[:, None] + d2 * tau**2 / d1**3) + 1j * self.nu * (
                 tau / d1 - (2 * d2**2 - d1 * d3) * tau**3 / d1**5)
             target = k1s + 1j * self.nu * tau
-            for _ in range(3):  # Newton; the last residual bounds the error of the update
-                r = win.K1(h) - target
-                d = win.K1prime(h)
-                h = h - r / d
-            dh = 1j * self.nu / d  # K1' one step back: off by O(r^2), below round-off
-            A, B = win.amplitudes(h)
-            f = (uk[:, None] * A + B) * dh
-            out[idx] = np.exp(1j * uk * k1s[:, 0]) * ((f @ w) / np.abs(uk))
-            # the nodes that carry weight (e^{-p} > 1e-11) must stay inside the window
-            far = np.max(np.abs(h[:, p < 25.0] - win.centre), axis=1) > win.half
-            # Newton's last step small: the update left an error of its square (relative)
-            step = np.max(np.abs(r / d), axis=1) / np.max(np.abs(h - sk[:, None]), axis=1)
+            # a path that runs off (Newton diverging far outside the window) may overflow:
+            # such samples are flagged below (far, not finite, large step) and redone
+            with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
+                for _ in range(3):  # Newton; the last residual bounds the error of the update
+                    r = win.K1(h) - target
+                    d = win.K1prime(h)
+                    h = h - r / d
+                dh = 1j * self.nu / d  # K1' one step back: off by O(r^2), below round-off
+                A, B = win.amplitudes(h)
+                f = (uk[:, None] * A + B) * dh
+                out[idx] = np.exp(1j * uk * k1s[:, 0]) * ((f @ w) / np.abs(uk))
+                # the nodes that carry weight (e^{-p} > 1e-11) must stay inside the window
+                far = np.max(np.abs(h[:, p < 25.0] - win.centre), axis=1) > win.half
+                # Newton's last step small: the update left an error of its square (relative)
+                step = np.max(np.abs(r / d), axis=1) / np.max(np.abs(h - sk[:, None]), axis=1)
             bad[idx] = far | ~np.isfinite(out[idx]) | ~(step <= 1e-7)
         if bad.any():
             out[bad] = self._sample_fallback(u[bad], s[bad])
