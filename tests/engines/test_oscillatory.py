@@ -225,3 +225,11 @@ def test_sample_paths_converge_in_the_laguerre_nodes(fig5, monkeypatch):
     finer = rule.partial(u, s)
     assert rule.fallbacks == 0
     assert np.all(np.abs(engine - finer) <= 1e-14 * stationary_scale(pm, u))
+
+
+def test_a_path_of_no_length_gives_no_finite_switch_speed():
+    """u_min = P_DECAY / t_max^2 (36 / 6^2 = 1); at t_max = 0 it is inf, not a
+    ZeroDivisionError (the old floor 1e-300 squared underflowed to 0)."""
+    assert oscillatory._decay_speed(6.0) == 1.0
+    assert oscillatory._decay_speed(0.0) == math.inf
+    assert oscillatory._decay_speed(1e-200) == math.inf

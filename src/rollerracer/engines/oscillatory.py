@@ -605,6 +605,12 @@ def _half_widths(c: np.ndarray, stationary: np.ndarray, period: float) -> np.nda
     return half
 
 
+def _decay_speed(t_max: float) -> float:
+    """P_DECAY / t_max^2, the speed from which a path reaching t_max suffices (inf for a path
+    of no length: (1e-300)^2 underflowed to 0 and the division raised ZeroDivisionError)."""
+    return P_DECAY / t_max**2 if t_max > 1e-150 else math.inf
+
+
 def u_min_bound(pm) -> float:
     """A lower bound of the u_min of :func:`oscillatory_rule`, from Taylor data alone.
 
@@ -621,7 +627,7 @@ def u_min_bound(pm) -> float:
             t_max = r * math.sqrt(abs(float(d2(cj))) / 2.0)
         else:
             t_max = math.sqrt(r * abs(float(d1(cj))))
-        bound = max(bound, P_DECAY / max(t_max, 1e-300) ** 2)
+        bound = max(bound, _decay_speed(t_max))
     return bound
 
 
@@ -635,7 +641,7 @@ def u_min_floor(pm) -> float:
     r = _REACH * pm.period / 4.0
     d1, d2 = (abs(float(f(0.0))) for f in (pm.K1.deriv(), pm.K1.deriv(2)))
     t_max = max(r * math.sqrt(d2 / 2.0), math.sqrt(r * d1))
-    return P_DECAY / max(t_max, 1e-300) ** 2
+    return _decay_speed(t_max)
 
 
 def oscillatory_rule(pm, nu: int = 1) -> OscillatoryRule | None:
