@@ -41,6 +41,7 @@ __all__ = [
     "continued_run",
     "SpeedLaw",
     "speed_law",
+    "speed_law_run",
     "terminal_speed_map",
     "KINDS",
 ]
@@ -235,6 +236,30 @@ def speed_law(
 ) -> SpeedLaw:
     """Integrate ``periods`` periods with skidding and classify the late speed (module doc).
 
+    The same as ``speed_law_run(...)[0]`` (see :func:`speed_law_run`).
+    """
+    return speed_law_run(params, control, friction, periods=periods, tol=tol, rtol=rtol,
+                         atol=atol, v1_0=v1_0, phi_0=phi_0, dphi_0=dphi_0)[0]  # fmt: skip
+
+
+def speed_law_run(
+    params: PhysicalParams,
+    control: Any,
+    friction: Coulomb,
+    *,
+    periods: int = 300,
+    tol: float = 1e-6,
+    rtol: float = 1e-9,
+    atol: float = 1e-11,
+    v1_0: float = 0.0,
+    phi_0: float | None = None,
+    dphi_0: float | None = None,
+    samples_per_period: int = 64,
+) -> tuple[SpeedLaw, SkidRun]:
+    """:func:`speed_law` and the stick/slip run behind it, sampled at ``samples_per_period``
+    points per period from t = 0 (the period starts t = kT are samples): what the hinge's
+    energy at the terminal speed is read from (:mod:`rollerracer.analysis.energy`).
+
     ``tol`` is the relative change of the strobed speed per period below which the speed
     counts as settled (the integration error, about ``rtol`` per period, must stay below it).
     ``control`` is a prescribed gait or a hinge torque control (a servo, a periodic torque:
@@ -247,8 +272,12 @@ def speed_law(
     limits = _limits(friction, physical)
     if isinstance(periods, bool) or not isinstance(periods, int) or periods < 10:
         raise InvalidParameterError(f"periods must be an integer >= 10, got {periods!r}")
+    if (isinstance(samples_per_period, bool) or not isinstance(samples_per_period, int)
+            or samples_per_period < 8):
+        raise InvalidParameterError(
+            f"samples_per_period must be an integer >= 8, got {samples_per_period!r}")
     T = control.period
-    per = 64
+    per = samples_per_period
     times = np.linspace(0.0, periods * T, periods * per + 1)
     run = hybrid_run(physical, control, limits, times, v1_0=v1_0, phi_0=phi_0, dphi_0=dphi_0,
                      rtol=rtol, atol=atol)  # fmt: skip
@@ -276,7 +305,7 @@ def speed_law(
         late = (k >= periods // 2) & (np.abs(strobe) > 0)
         p, logc = np.polyfit(np.log(k[late]), np.log(np.abs(strobe[late])), 1)
         exponent, coefficient = float(p), float(math.exp(logc))
-    return SpeedLaw(
+    law = SpeedLaw(
         kind=kind,
         periods=periods,
         strobe=[float(v) for v in strobe],
@@ -292,6 +321,7 @@ def speed_law(
         mu=friction.mu,
         alpha=control.alpha if isinstance(control, Harmonic) else None,
     )
+    return law, run
 
 
 def terminal_speed_map(

@@ -42,7 +42,7 @@ from ..engines.periodic import DEFAULT_MAX_WORK
 from ..errors import InvalidParameterError
 from ..model import Model, period_map
 from ..params import PhysicalParams, ReducedParams
-from .energy import attractor_energy
+from .energy import attractor_energy, floor_energy
 from .frictionless import frictionless
 from .planar import (
     asymptotic_circle_centre,
@@ -115,9 +115,13 @@ class AnalysisResult:
         motion_extent: largest distance of a period-start point from the start up to t_end
             (frictionless).
     Energy (:mod:`rollerracer.analysis.energy`):
-        energy: work, dissipated, kinetic-energy gain, mean power, positive work, distance and
-            cost of transport of one period: on the attractor (friction) or the first period
-            (no friction).
+        energy: the hinge at the operating point -- peak and RMS torque, work, dissipated,
+            kinetic-energy gain, mean power, positive work, distance, cost of transport of one
+            period and its mean v1 -- and ``operating_point`` saying which: "attractor" (one
+            period on the attractor, friction), "terminal speed on a Coulomb floor mu=..."
+            (with ``floor``: the last period of the stick/slip run, and its ``speed_law``) or
+            "none (...)" (no friction: the first period, and the growth law
+            work_per_period(u) = slope u + intercept).
     Inputs: params, control (as dicts), initial (v1_0, psi_0, x_0, y_0), t_end.
     """
 
@@ -177,8 +181,8 @@ class AnalysisResult:
             "reversal_times": "sign changes of the per-period displacement along the mean "
             "direction",
             "motion_extent": "largest distance of P(nT) from the start up to t_end",
-            "energy": "hinge work, dissipation, positive work, cost of transport per period "
-            "(docs/hinge.md)",
+            "energy": "the hinge at the operating point: torque, work, power, cost of transport "
+            "per period (docs/hinge.md)",
         }
         if self.k is not None:
             sign = "< 0: the speed grows" if self.k < 0 else \
@@ -197,8 +201,13 @@ RESULT_KEYS = tuple(AnalysisResult.__dataclass_fields__)
 def analyze(params: ReducedParams | PhysicalParams, control: Control, t_end: float, *,
             v1_0: float = 0.0, psi_0: float = 0.0, x_0: float = 0.0,
             y_0: float = 0.0, max_periods: int = MAX_PERIODS,
-            max_work: int = DEFAULT_MAX_WORK) -> AnalysisResult:
+            max_work: int = DEFAULT_MAX_WORK, floor=None,
+            floor_periods: int = 300) -> AnalysisResult:
     """The asymptotic theory of the problem (see :class:`AnalysisResult`).
+
+    ``floor`` (a :class:`~rollerracer.friction.Coulomb` law; needs ``PhysicalParams``) puts
+    the hinge's ``energy`` at the terminal speed on that floor, from ``floor_periods``
+    periods of the stick/slip motion (:func:`.energy.floor_energy`); the rest is unchanged.
 
     Every stage is bounded before it starts: the period map by its Chebyshev degree budget,
     the per-period displacements up to t_end (no friction) and the transient followed to the
@@ -212,7 +221,8 @@ def analyze(params: ReducedParams | PhysicalParams, control: Control, t_end: flo
     """
     max_periods = check_budget("max_periods", max_periods)
     max_work = check_budget("max_work", max_work)
-    if isinstance(params, PhysicalParams):
+    physical = params if isinstance(params, PhysicalParams) else None
+    if physical is not None:
         params = params.reduced()
     if not isinstance(params, ReducedParams):
         raise InvalidParameterError(
@@ -234,6 +244,10 @@ def analyze(params: ReducedParams | PhysicalParams, control: Control, t_end: flo
     pm = period_map(model, control)
     common = dict(period=pm.period, t_end=t_end, initial=initial, params=params.as_dict(),
                   control=control.as_dict())  # fmt: skip
+    floor_result = None
+    if floor is not None:
+        floor_result = floor_energy(physical if physical is not None else params, control,
+                                    floor, periods=floor_periods, v1_0=initial["v1_0"])
     if not params.has_friction:
         fa = frictionless(model, control, pm=pm)
         n_periods = int(math.floor(t_end / pm.period + 1e-12))
@@ -246,7 +260,8 @@ def analyze(params: ReducedParams | PhysicalParams, control: Control, t_end: flo
         turns = reversals if motion == "turning" else ()
         return AnalysisResult(
             regime="frictionless",
-            energy=attractor_energy(params, control, v1_0=initial["v1_0"]),
+            energy=floor_result or attractor_energy(
+                params, control, v1_0=initial["v1_0"], speed_gain=fa.speed_gain_per_period),
             speed_gain_per_period=fa.speed_gain_per_period,
             mean_acceleration=fa.mean_acceleration,
             mean_G1=fa.mean_G1,
@@ -277,7 +292,7 @@ def analyze(params: ReducedParams | PhysicalParams, control: Control, t_end: flo
         drift = 0j
     return AnalysisResult(
         regime="viscous",
-        energy=attractor_energy(params, control, va),
+        energy=floor_result or attractor_energy(params, control, va),
         floquet_multiplier=va.floquet_multiplier,
         v1_periodic_at_phase0=va.v1_periodic_at_phase0,
         v1_mean=va.v1_mean,

@@ -133,16 +133,13 @@ def run(args: argparse.Namespace) -> int:
         return _run_hinge(args, problem)
     initial = {k: v for k, v in problem.initial.items() if k not in ("phi_0", "dphi_0")}
     friction = friction_from_args(args)
-    skidding = None
-    if friction is not None:
-        from ..analysis.skidding import speed_law
-
-        skidding = speed_law(
-            problem.simulation_params, problem.control, friction, periods=args.periods,
-            v1_0=problem.initial.get("v1_0", 0.0),
-        ).as_dict()  # fmt: skip
-    result = analyze(problem.params, problem.control, problem.t_end, **initial, **budgets)
+    # with --mu the hinge's energy is taken at the terminal speed on that floor, from the
+    # same stick/slip run as the speed law
+    floor = {} if friction is None else {"floor": friction, "floor_periods": args.periods}
+    params = problem.params if friction is None else problem.simulation_params
+    result = analyze(params, problem.control, problem.t_end, **initial, **budgets, **floor)
     data = result.to_dict()
+    skidding = None if friction is None else data["energy"].pop("speed_law")
     provenance = problem_echo(problem)["provenance"]
     if args.json:
         extra = {} if skidding is None else {"skidding": skidding}
@@ -172,7 +169,14 @@ def run(args: argparse.Namespace) -> int:
                          for k, v in data[key].items())  # fmt: skip
         print(f"{key:<{width}}  {items}")
     if data.get("energy"):
-        _print_table(data["energy"], "energy.")
+        from ..analysis.energy import energy_units
+
+        energy = dict(data["energy"])
+        print(f"operating point: {energy.pop('operating_point')}")
+        units = energy_units(problem.physical is not None)
+        print(f"energy units: torque {units['torque']}, power {units['power']}, work "
+              f"{units['work']}, speed {units['speed']}")
+        _print_table(energy, "energy.")
     if skidding is not None:
         print(f"skidding (mu = {format_number(skidding['mu'])}, {skidding['periods']} periods):")
         for key, value in skidding.items():
