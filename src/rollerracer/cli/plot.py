@@ -17,7 +17,7 @@ HELP = ("plot v1, omega, lambda1, lambda2, the hinge torque, power or energy (ag
 
 #: the quantities of --quantity, in the order of the panels
 ALLOWED = ("v1", "v2", "omega", "lambda1", "lambda2", "phi", "psi", "torque", "power",
-           "energy", "trajectory")
+           "energy", "trajectory", "torque_speed")
 SUFFIXES = (".png", ".svg", ".pdf")
 ASPECTS = ("equal", "auto")
 #: default output samples per period of the control in the time window (a drawn path then
@@ -83,6 +83,24 @@ def sample_times(period: float, window: tuple[float, float], samples: int | None
     return np.concatenate([np.linspace(0.0, lo, before, endpoint=False), inside])
 
 
+def period_times(period: float, t_stop: float, samples: int | None) -> np.ndarray:
+    """Output times for ``torque_speed``: a whole number of points per period from t = 0
+    (the period starts are samples), SAMPLES_PER_PERIOD by default (or ``samples`` over the
+    run), up to t_stop."""
+    periods = t_stop / period
+    per = SAMPLES_PER_PERIOD if samples is None else max(8, math.ceil(samples / periods))
+    whole = math.floor(periods + 1e-9)
+    times = np.linspace(0.0, whole * period, whole * per + 1)
+    if t_stop - times[-1] > 1e-9 * period:
+        times = np.concatenate([times, np.arange(times[-1] + period / per, t_stop, period / per),
+                                [t_stop]])
+    if times.size > MAX_SAMPLES:
+        raise InvalidParameterError(
+            f"torque_speed samples {per} points per period over {periods:g} periods: "
+            f"{times.size} samples, more than {MAX_SAMPLES}; lower --t-stop or --samples")
+    return times
+
+
 def register(subparsers: argparse._SubParsersAction) -> None:
     """Add the ``plot`` command."""
     parser = subparsers.add_parser(
@@ -90,7 +108,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         help=HELP,
         description="Simulate one run and plot the chosen quantities, one panel each: v1, "
         "v2, omega, lambda1, lambda2, phi, psi against time t, or 'trajectory' for the path "
-        "of the hinge P in the plane (coloured at the turns, as in Figs 5 and 6). The plots "
+        "of the hinge P in the plane (coloured at the turns, as in Figs 5 and 6), or "
+        "'torque_speed' for the hinge's peak |torque| and mean power per period against the "
+        "mean v1 of the period (SI units for a physical preset such as toy). The plots "
         "are those of the paper's figures, for any parameter set. The legs of the path are "
         "coloured only when the motion is classified as turning (rollerracer analyze), not "
         "for loops. --t-start/--t-stop draw a time window (the path before it stays visible "
@@ -168,6 +188,8 @@ def run(args: argparse.Namespace) -> int:
     trajectory = "trajectory" in quantities
     times = sample_times(problem.control.period, window, args.samples,
                          trajectory and args.earlier)  # fmt: skip
+    if "torque_speed" in quantities:
+        times = period_times(problem.control.period, window[1], args.samples)
     traj = simulate(problem.params, problem.control, window[1], **problem.initial,
                     t_eval=times, engine="auto")  # fmt: skip
     n = len(quantities)
@@ -182,6 +204,11 @@ def run(args: argparse.Namespace) -> int:
             figures.plot_trajectory(traj, ax, turns, equal=args.aspect == "equal",
                                     t_range=window,
                                     earlier=EARLIER_COLOUR if args.earlier else None)  # fmt: skip
+        elif name == "torque_speed":
+            from ..analysis.energy import energy_units, per_period_energy
+
+            figures.plot_torque_speed(per_period_energy(traj, t_range=window), ax,
+                                      units=energy_units(problem.physical is not None))
         elif name in hinge_plots.HINGE_QUANTITIES:
             getattr(hinge_plots, f"plot_{name}")(traj, ax, t_range=window)
         else:

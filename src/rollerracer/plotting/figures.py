@@ -46,6 +46,7 @@ __all__ = [
     "plot_trajectory",
     "parameter_line",
     "paper_panel",
+    "plot_torque_speed",
 ]
 
 #: Shared styling of every figure: colours, line widths, sizes, labels.
@@ -345,3 +346,42 @@ def paper_panel(name: str, run: Any, fig: Figure | None = None) -> Figure:
     else:
         raise InvalidParameterError(f"panel {name!r} has an unknown kind {spec.kind!r}")
     return fig
+
+
+def plot_torque_speed(periods: Any, ax: Axes | None = None, *,
+                      units: dict[str, str] | None = None, title: str | None = None) -> Axes:
+    r"""The hinge's torque-speed curve of a run: per period, the peak $|\tau|$ (left axis) and
+    the mean hinge power (right axis, a twin of ``ax``) against the period mean of $v_1$.
+
+    ``periods`` holds the per-period arrays of
+    :func:`rollerracer.analysis.energy.per_period_energy` (``mean_v1``, ``peak_torque``,
+    ``mean_power``); ``units`` those of :func:`rollerracer.analysis.energy.energy_units`
+    (default: dimensionless "1").  Returns ``ax``; the power axis is its twin
+    (``ax.get_shared_x_axes().get_siblings(ax)``).
+    """
+    units = units or {"torque": "1", "power": "1", "speed": "1"}
+    speed = np.asarray(periods["mean_v1"], dtype=float)
+    peak = np.asarray(periods["peak_torque"], dtype=float)
+    power = np.asarray(periods["mean_power"], dtype=float)
+    if not (speed.size and speed.size == peak.size == power.size):
+        raise InvalidParameterError(
+            f"plot_torque_speed needs per-period arrays of one length >= 1, got "
+            f"{speed.size}, {peak.size}, {power.size}")
+    ax = _axes(ax)
+    marker = "o" if speed.size <= 60 else None
+    ax.plot(speed, peak, color="tab:blue", lw=1.0, marker=marker, ms=3,
+            label=r"peak $|\tau|$")  # fmt: skip
+    ax.tick_params(axis="y", colors="tab:blue")
+    twin = ax.twinx()
+    twin.plot(speed, power, color="tab:red", lw=1.0, marker=marker, ms=3,
+              label=r"mean power $\langle\tau\varphi'\rangle$")  # fmt: skip
+    twin.set_ylabel(rf"mean hinge power $\langle\tau\varphi'\rangle$ [{units['power']}]",
+                    color="tab:red")  # fmt: skip
+    twin.tick_params(axis="y", colors="tab:red")
+    twin.axhline(0.0, color="tab:red", lw=0.5, ls=":")
+    lines = ax.get_lines() + twin.get_lines()[:1]
+    ax.legend(lines, [line.get_label() for line in lines], fontsize=8, loc="best")
+    _finish(ax, rf"period mean of $v_1$ [{units['speed']}]",
+            rf"peak hinge torque $|\tau|$ [{units['torque']}]", title)
+    ax.yaxis.label.set_color("tab:blue")
+    return ax
