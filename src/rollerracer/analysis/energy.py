@@ -153,7 +153,7 @@ def per_period_energy(traj: Any, period: float | None = None,
     period = float(traj.control.period) if period is None else float(period)
     index = period_start_indices(c["t"], period, t_range)
     keys = ("mean_v1", "peak_torque", "rms_torque", "work", "mean_power", "positive_work")
-    rows = [energy_of_run(traj, int(a), int(b)) for a, b in zip(index[:-1], index[1:])]
+    rows = [energy_of_run(traj, int(a), int(b)) for a, b in zip(index[:-1], index[1:], strict=True)]
     out = {"t_start": np.asarray(c["t"])[index[:-1]].astype(float)}
     out.update({k: np.array([r[k] for r in rows], dtype=float) for k in keys})
     return out

@@ -368,12 +368,13 @@ def plot_torque_speed(periods: Any, ax: Axes | None = None, *,
             f"plot_torque_speed needs per-period arrays of one length >= 1, got "
             f"{speed.size}, {peak.size}, {power.size}")
     ax = _axes(ax)
-    marker = "o" if speed.size <= 60 else None
-    ax.plot(speed, peak, color="tab:blue", lw=1.0, marker=marker, ms=3,
+    # markers show where the periods crowd (at an attractor most of them sit on one point)
+    ms = 3.0 if speed.size <= 60 else 1.8
+    ax.plot(speed, peak, color="tab:blue", lw=1.0, marker="o", ms=ms,
             label=r"peak $|\tau|$")  # fmt: skip
     ax.tick_params(axis="y", colors="tab:blue")
     twin = ax.twinx()
-    twin.plot(speed, power, color="tab:red", lw=1.0, marker=marker, ms=3,
+    twin.plot(speed, power, color="tab:red", lw=1.0, marker="o", ms=ms,
               label=r"mean power $\langle\tau\varphi'\rangle$")  # fmt: skip
     twin.set_ylabel(rf"mean hinge power $\langle\tau\varphi'\rangle$ [{units['power']}]",
                     color="tab:red")  # fmt: skip
