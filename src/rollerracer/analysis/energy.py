@@ -37,6 +37,7 @@ from ..model.hinge import Hinge
 from ..model.model import Model
 from ..simulation import simulate
 from ..trajectory import Trajectory
+from .skidding import speed_law_run
 
 __all__ = [
     "period_energy",
@@ -249,8 +250,6 @@ def floor_energy(params, control, friction, *, periods: int = 300, v1_0: float =
     speed) plus ``operating_point``, ``where`` and ``speed_law`` (its dict).  ``params`` must
     be physical.
     """
-    from .skidding import speed_law_run
-
     law, run = speed_law_run(params, control, friction, periods=periods, v1_0=v1_0,
                              phi_0=phi_0, dphi_0=dphi_0,
                              samples_per_period=FLOOR_SAMPLES_PER_PERIOD)  # fmt: skip
