@@ -17,6 +17,7 @@ from __future__ import annotations
 
 from . import controls, errors, units
 from ._version import __version__
+from .analysis import analyze
 from .control import Control, Fourier, Harmonic
 from .engines import ODE, Engine, Periodic, Problem, engine_names, register_engine
 from .errors import (
@@ -69,5 +70,6 @@ __all__ = [
     "engine_names",
     "register_engine",
     "simulate",
+    "analyze",
     "Trajectory",
 ]

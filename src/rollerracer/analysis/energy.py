@@ -37,6 +37,7 @@ from ..model.hinge import Hinge
 from ..model.model import Model
 from ..simulation import simulate
 from ..trajectory import Trajectory
+from ..units import unit
 from .skidding import speed_law_run
 
 __all__ = [
@@ -160,18 +161,16 @@ def per_period_energy(traj: Any, period: float | None = None,
     return out
 
 
-#: units of the energy quantities: physical parameter sets (the ``toy`` preset) are in SI
-#: units (kg, m, s); the paper's reduced ones are dimensionless
-_UNITS = {
-    True: {"torque": "N m", "power": "W", "work": "J", "speed": "m/s", "time": "s"},
-    False: {"torque": "1", "power": "1", "work": "1", "speed": "1", "time": "1"},
-}
+_ENERGY_DIMENSIONS = {"torque": "torque", "power": "power", "work": "energy", "speed": "speed",
+                      "time": "time"}  # fmt: skip
 
 
-def energy_units(physical: bool) -> dict[str, str]:
-    """Units of torque, power, work, speed and time: SI for a problem given by physical
-    parameters (this package's physical presets are in kg, m, s), "1" for reduced ones."""
-    return dict(_UNITS[bool(physical)])
+def energy_units(physical: bool | str) -> dict[str, str]:
+    """Units of torque, power, work, speed and time in a unit system (``"SI"``,
+    ``"dimensionless"``; ``True`` means SI, the physical presets' system, ``False`` the
+    paper's), from :mod:`rollerracer.units`."""
+    system = physical if isinstance(physical, str) else ("SI" if physical else "dimensionless")
+    return {key: unit(dimension, system) for key, dimension in _ENERGY_DIMENSIONS.items()}
 
 
 def period_energy(params, control, v1_start: float, psi_start: float = 0.0, *,

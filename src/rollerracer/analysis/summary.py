@@ -31,6 +31,7 @@ gives them, whatever the motion.
 from __future__ import annotations
 
 import cmath
+import dataclasses
 import math
 from dataclasses import asdict, dataclass, field
 
@@ -42,6 +43,8 @@ from ..engines.periodic import DEFAULT_MAX_WORK
 from ..errors import InvalidParameterError
 from ..model import Model, period_map
 from ..params import PhysicalParams, ReducedParams
+from ..scenario import Scenario
+from ..units import unit
 from .energy import attractor_energy, floor_energy
 from .frictionless import frictionless
 from .planar import (
@@ -57,6 +60,8 @@ __all__ = [
     "AnalysisResult",
     "analyze",
     "RESULT_KEYS",
+    "RESULT_DIMENSIONS",
+    "result_units",
     "CONVERGENCE_TOL",
     "MOTIONS",
     "MIN_LEG_PERIODS",
@@ -153,6 +158,11 @@ class AnalysisResult:
     params: dict = field(default_factory=dict)
     control: dict = field(default_factory=dict)
     energy: dict | None = None
+    unit_system: str = "dimensionless"
+
+    def units(self) -> dict[str, str]:
+        """The unit of every numeric entry, in this result's unit system."""
+        return result_units(self.unit_system)
 
     def to_dict(self) -> dict:
         """A JSON-ready dict (lists for tuples, None for keys of the other regime)."""
@@ -197,13 +207,40 @@ class AnalysisResult:
 #: the keys of :meth:`AnalysisResult.to_dict`
 RESULT_KEYS = tuple(AnalysisResult.__dataclass_fields__)
 
+#: the dimension of each numeric entry of :class:`AnalysisResult` (its unit follows from the
+#: scenario's unit system: :meth:`AnalysisResult.units`)
+RESULT_DIMENSIONS: dict[str, str] = {
+    "period": "time", "t_end": "time", "speed_gain_per_period": "speed",
+    "mean_acceleration": "acceleration", "mean_G1": "angular_acceleration", "k": "1",
+    "turn_times": "time", "floquet_multiplier": "1", "v1_periodic_at_phase0": "speed",
+    "v1_mean": "speed", "v1_min": "speed", "v1_max": "speed", "convergence_time": "time",
+    "rotation_per_period": "angle", "translation_per_period": "length",
+    "circle_radius": "length", "circle_centre": "length", "drift_per_period": "length",
+    "reversal_times": "time", "motion_extent": "length",
+}  # fmt: skip
 
-def analyze(params: ReducedParams | PhysicalParams, control: Control, t_end: float, *,
-            v1_0: float = 0.0, psi_0: float = 0.0, x_0: float = 0.0,
-            y_0: float = 0.0, max_periods: int = MAX_PERIODS,
+
+def _unit_system(physical: PhysicalParams | None) -> str:
+    """SI for a physical racer (not a formal realisation), else the paper's dimensionless."""
+    return "SI" if physical is not None and not physical.formal else "dimensionless"
+
+
+def result_units(system: str) -> dict[str, str]:
+    """The unit of every numeric entry of an analysis in the unit ``system``."""
+    return {key: unit(dimension, system) for key, dimension in RESULT_DIMENSIONS.items()}
+
+
+def analyze(params: Scenario | ReducedParams | PhysicalParams, control: Control = None,
+            t_end: float | None = None, *, v1_0: float = 0.0, psi_0: float = 0.0,
+            x_0: float = 0.0, y_0: float = 0.0, max_periods: int = MAX_PERIODS,
             max_work: int = DEFAULT_MAX_WORK, floor=None,
             floor_periods: int = 300) -> AnalysisResult:
     """The asymptotic theory of the problem (see :class:`AnalysisResult`).
+
+    ``analyze(scenario)`` takes the vehicle, control, initial state, horizon and floor from a
+    :class:`~rollerracer.scenario.Scenario` (its horizon must start at t0 = 0: the theory
+    counts periods from the control's phase 0); ``analyze(params, control, t_end, ...)`` is
+    the older form. The numbers are in the scenario's units (:func:`result_units`).
 
     ``floor`` (a :class:`~rollerracer.friction.Coulomb` law; needs ``PhysicalParams``) puts
     the hinge's ``energy`` at the terminal speed on that floor, from ``floor_periods``
@@ -219,6 +256,26 @@ def analyze(params: ReducedParams | PhysicalParams, control: Control, t_end: flo
         SingularControlError: the control is not admissible.
         IntegrationError: a stage would exceed its budget.
     """
+    if isinstance(params, Scenario):
+        scenario = params
+        if control is not None or t_end is not None:
+            raise InvalidParameterError(
+                "analyze(scenario) takes the control and t_end from the scenario; got also "
+                + ", ".join(k for k, v in (("control", control), ("t_end", t_end)) if v is not None)
+            )
+        if scenario.t0:
+            raise InvalidParameterError(
+                f"analyze needs a horizon from t0 = 0 (the theory counts periods from the "
+                f"control's phase 0), got t0 = {scenario.t0!r}"
+            )
+        state = scenario.state
+        result = analyze(scenario.vehicle, scenario.control, scenario.t_end, v1_0=state.v1,
+                         psi_0=state.psi, x_0=state.x, y_0=state.y, max_periods=max_periods,
+                         max_work=max_work, floor=scenario.floor,
+                         floor_periods=floor_periods)  # fmt: skip
+        return dataclasses.replace(result, unit_system=scenario.units)
+    if control is None or t_end is None:
+        raise InvalidParameterError("analyze needs a Scenario, or params, control and t_end")
     max_periods = check_budget("max_periods", max_periods)
     max_work = check_budget("max_work", max_work)
     physical = params if isinstance(params, PhysicalParams) else None
@@ -259,6 +316,7 @@ def analyze(params: ReducedParams | PhysicalParams, control: Control, t_end: flo
         motion, basis = classify_period_starts(z)
         turns = reversals if motion == "turning" else ()
         return AnalysisResult(
+            unit_system=_unit_system(physical),
             regime="frictionless",
             energy=floor_result or attractor_energy(
                 params, control, v1_0=initial["v1_0"], speed_gain=fa.speed_gain_per_period),
@@ -291,6 +349,7 @@ def analyze(params: ReducedParams | PhysicalParams, control: Control, t_end: flo
                  f"rad: the period starts lie on a circle of radius {motion.radius:.6g}")
         drift = 0j
     return AnalysisResult(
+        unit_system=_unit_system(physical),
         regime="viscous",
         energy=floor_result or attractor_energy(params, control, va),
         floquet_multiplier=va.floquet_multiplier,
