@@ -15,6 +15,13 @@ phi11 ...   wheel rotation angles φ11, φ12, φ21, φ22 of (2.2), present only 
             are known
 ==========  ==================================================================================
 
+Besides the columns a trajectory carries what happened during the run and what it cost:
+:attr:`Trajectory.events` (a tuple of :class:`Event`: skidding switches, the slip onset, ...;
+:data:`EVENT_KINDS`) and :attr:`Trajectory.stats` (engine, method, tolerances, steps, nfev,
+the budget that applied and its estimate).  The class is a passive container: the engines
+compute the columns (the physics of the kinematic columns is in
+:mod:`rollerracer.engines.columns`).
+
 Files: :meth:`Trajectory.to_csv` and :meth:`Trajectory.to_netcdf` (NetCDF 3 through xarray's
 scipy engine, so no extra dependency), both written atomically, both describing themselves:
 
@@ -23,7 +30,8 @@ scipy engine, so no extra dependency), both written atomically, both describing 
   and a ``long_name``;
 * the metadata (:meth:`Trajectory.metadata`) give the parameters with their units, the
   control, the initial state (the first row: t_0, v1_0, psi_0, x_0, y_0, phi_0, dphi_0), the
-  engine and tolerances, and a ``provenance`` label: "preset fig3" only for an unchanged
+  engine and tolerances, the ``stats`` and the ``events`` (both as JSON), and a ``provenance``
+  label: "preset fig3" only for an unchanged
   preset, "custom, from fig3 with alpha=0.5, k1=0.1" otherwise (see
   :func:`rollerracer.presets.provenance` and :meth:`Trajectory.with_provenance`);
 * NetCDF: global attributes and per-variable attributes; CSV: the same as ``# key: value``
@@ -37,7 +45,7 @@ import json
 import os
 import types
 from collections.abc import Callable, Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
@@ -45,10 +53,9 @@ import numpy as np
 
 from ._version import __version__
 from .control import Control
-from .errors import ConfigError, IntegrationError, InvalidParameterError, OutputError
+from .errors import ConfigError, InvalidParameterError, OutputError
 from .geometry import points as racer_points
 from .io import atomic_path
-from .model.hinge import ENERGY_COLUMNS, kinematic_energy_columns
 from .params import ReducedParams
 from .presets import Preset, provenance
 
@@ -56,10 +63,11 @@ if TYPE_CHECKING:
     import xarray
 
     from .geometry import RacerPoints
-    from .model import Model
 
 __all__ = [
     "Trajectory",
+    "Event",
+    "EVENT_KINDS",
     "DeferredColumns",
     "load_csv",
     "csv_metadata",
@@ -178,7 +186,63 @@ UNLABELLED = "custom (parameters given directly, no preset recorded)"
 #: First line of a CSV file written by :meth:`Trajectory.to_csv`.
 CSV_SIGNATURE = "# rollerracer trajectory"
 
-_META_FIELDS = ("params", "control", "engine", "method", "rtol", "atol", "nfev", "info")
+_META_FIELDS = ("params", "control", "stats", "events", "info")
+#: the entries of :attr:`Trajectory.stats` that are also attributes of the trajectory
+_STAT_ATTRIBUTES = ("engine", "method", "rtol", "atol", "nfev")
+
+#: The kinds of :class:`Event` a trajectory may carry, and what their ``detail`` holds.
+EVENT_KINDS: Mapping[str, str] = types.MappingProxyType({
+    "skid_start": "a wheel pair starts to slip sideways (detail: pair, direction, mode)",
+    "skid_stop": "a slipping wheel pair sticks again (detail: pair, mode)",
+    "skid_reverse": "a slipping pair comes to rest sideways and slips the other way "
+                    "(detail: pair, direction, mode)",
+    "slip_onset": "the first time a wheel pair slips (detail: pair)",
+    "turn": "a turning time of the motion (detail: what turned)",
+    "singular_stop": "the run stopped at a singular configuration, S1 = 0 (detail: phi)",
+    "decision": "a decision of a feedback control (detail: the control's)",
+})
+
+
+def _json_ready(value: Any) -> Any:
+    """``value`` with numpy scalars and tuples made plain JSON values (for the metadata)."""
+    if isinstance(value, Mapping):
+        return {str(k): _json_ready(v) for k, v in value.items()}
+    if isinstance(value, list | tuple):
+        return [_json_ready(v) for v in value]
+    if isinstance(value, np.generic):
+        return value.item()
+    return value
+
+
+@dataclass(frozen=True)
+class Event:
+    """Something that happened at one instant of a run.
+
+    Attributes:
+        t: the time.
+        kind: one of :data:`EVENT_KINDS` (``"skid_start"``, ``"slip_onset"``, ...).
+        detail: what further describes it (read-only; JSON-ready values), e.g. the wheel pair.
+    """
+
+    t: float
+    kind: str
+    detail: Mapping[str, Any] = field(default_factory=dict)
+
+    def __post_init__(self) -> None:
+        if self.kind not in EVENT_KINDS:
+            raise InvalidParameterError(
+                f"event kind must be one of {', '.join(EVENT_KINDS)}, got {self.kind!r}")
+        object.__setattr__(self, "t", float(self.t))
+        object.__setattr__(self, "detail", types.MappingProxyType(_json_ready(self.detail)))
+
+    def as_dict(self) -> dict[str, Any]:
+        """JSON-ready ``{"t", "kind", "detail"}``."""
+        return {"t": self.t, "kind": self.kind, "detail": dict(self.detail)}
+
+    @classmethod
+    def from_dict(cls, data: Mapping[str, Any]) -> Event:
+        """The event of :meth:`as_dict` (e.g. read back from a file's metadata)."""
+        return cls(t=data["t"], kind=data["kind"], detail=data.get("detail", {}))
 
 
 def _column_array(name: str, value: Any, n: int | None) -> np.ndarray:
@@ -269,10 +333,13 @@ class Trajectory:
         extra: the optional columns present, by name.
         params: the reduced parameters of the run.
         control: the control of the run.
-        engine: integration engine (``"ode"``, ``"periodic"``, ...).
-        method: integration method (e.g. ``"DOP853"``).
-        rtol, atol: the tolerances asked for.
-        nfev: number of right-hand-side (or integrand) evaluations.
+        stats: what the run cost and how it was computed (read-only): ``engine``,
+            ``method``, ``rtol``, ``atol``, ``nfev`` always; the engines add ``steps``,
+            ``njev`` where known, ``budget`` (the budget that applied, by option name) and
+            ``estimate`` (the budget's estimate of the work, in the budget's units).
+        events: what happened, in time order (:class:`Event`).
+        engine, method, rtol, atol, nfev: read from ``stats`` (integration engine, method,
+            the tolerances asked for, right-hand-side or integrand evaluations).
         info: further scalar metadata of the run (str, float or int values), e.g. which
             assumed parameters a column depends on.
     """
@@ -291,11 +358,8 @@ class Trajectory:
     extra: Mapping[str, np.ndarray]
     params: ReducedParams
     control: Control
-    engine: str
-    method: str
-    rtol: float
-    atol: float
-    nfev: int
+    stats: Mapping[str, Any]
+    events: tuple[Event, ...]
     info: Mapping[str, Any]
 
     def __init__(
@@ -303,11 +367,13 @@ class Trajectory:
         *,
         params: ReducedParams,
         control: Control,
-        engine: str,
-        method: str,
-        rtol: float,
-        atol: float,
-        nfev: int,
+        engine: str | None = None,
+        method: str | None = None,
+        rtol: float | None = None,
+        atol: float | None = None,
+        nfev: int | None = None,
+        stats: Mapping[str, Any] | None = None,
+        events: tuple[Event, ...] | list[Event] = (),
         extra: Mapping[str, Any] | None = None,
         info: Mapping[str, Any] | None = None,
         deferred: tuple[DeferredColumns, ...] | list[DeferredColumns] = (),
@@ -351,11 +417,9 @@ class Trajectory:
         object.__setattr__(self, "extra", _OptionalColumns(ordered, deferred, n, info_dict))
         object.__setattr__(self, "params", params)
         object.__setattr__(self, "control", control)
-        object.__setattr__(self, "engine", str(engine))
-        object.__setattr__(self, "method", str(method))
-        object.__setattr__(self, "rtol", float(rtol))
-        object.__setattr__(self, "atol", float(atol))
-        object.__setattr__(self, "nfev", int(nfev))
+        object.__setattr__(self, "stats", _stats(stats, engine=engine, method=method,
+                                                  rtol=rtol, atol=atol, nfev=nfev))
+        object.__setattr__(self, "events", _events(events))
         # a live read-only view: a deferred group may add its note when it is computed
         object.__setattr__(self, "info", types.MappingProxyType(info_dict))
 
@@ -373,62 +437,34 @@ class Trajectory:
             return self.extra[name]
         raise KeyError(f"no column {name!r}; present: {', '.join(self.columns)}")
 
-    @classmethod
-    def from_states(
-        cls,
-        model: Model,
-        control: Control,
-        t: np.ndarray,
-        states: np.ndarray,
-        *,
-        engine: str,
-        method: str,
-        rtol: float,
-        atol: float,
-        nfev: int,
-        extra: Mapping[str, Any] | None = None,
-        info: Mapping[str, Any] | None = None,
-    ) -> Trajectory:
-        """Build from states (v1, psi, x, y[, four wheel angles]) of the kinematic model.
+    @property
+    def engine(self) -> str:
+        """The integration engine (``stats["engine"]``)."""
+        return self.stats["engine"]
 
-        phi, phi' come from the control; v2, omega and the multipliers from ``model``; the
-        energy columns (torque, power, kinetic_energy, work, dissipated) from
-        :mod:`rollerracer.model.hinge`, computed on their first access (the cumulative work
-        and dissipation are a second integration that most uses of a run never read).
-        ``extra`` adds further optional columns computed by the engine.
-        """
-        phi, dphi, ddphi = control.phi(t), control.dphi(t), control.ddphi(t)
-        v1 = states[0]
-        lambda1, lambda2 = model.multipliers(phi, dphi, ddphi, v1)
-        columns = dict(extra or {})
-        deferred = []
-        if not any(name in columns for name in ENERGY_COLUMNS):
-            deferred.append(_deferred_energy(model, control, t, v1, rtol))
-        if states.shape[0] == 8:
-            columns.update(zip(WHEEL_COLUMNS, states[4:8], strict=True))
-        return cls(
-            t=t,
-            phi=phi,
-            dphi=dphi,
-            v1=v1,
-            v2=model.v2(phi, dphi, v1),
-            omega=model.omega(phi, dphi, v1),
-            psi=states[1],
-            x=states[2],
-            y=states[3],
-            lambda1=lambda1,
-            lambda2=lambda2,
-            extra=columns,
-            deferred=deferred,
-            params=model.params,
-            control=control,
-            engine=engine,
-            method=method,
-            rtol=rtol,
-            atol=atol,
-            nfev=nfev,
-            info=info,
-        )
+    @property
+    def method(self) -> str:
+        """The integration method (``stats["method"]``)."""
+        return self.stats["method"]
+
+    @property
+    def rtol(self) -> float:
+        """The relative tolerance asked for (``stats["rtol"]``)."""
+        return self.stats["rtol"]
+
+    @property
+    def atol(self) -> float:
+        """The absolute tolerance asked for (``stats["atol"]``; NaN where none applies)."""
+        return self.stats["atol"]
+
+    @property
+    def nfev(self) -> int:
+        """Right-hand-side (or integrand) evaluations (``stats["nfev"]``)."""
+        return self.stats["nfev"]
+
+    def events_of(self, *kinds: str) -> tuple[Event, ...]:
+        """The events of the given kinds, in time order."""
+        return tuple(e for e in self.events if e.kind in kinds)
 
     def __len__(self) -> int:
         return int(self.t.shape[0])
@@ -465,6 +501,8 @@ class Trajectory:
             rtol=self.rtol,
             atol=self.atol,
             nfev=self.nfev,
+            stats=json.dumps(_json_ready(dict(self.stats))),
+            events=json.dumps([e.as_dict() for e in self.events]),
             rollerracer_version=__version__,
             units_note=UNITS_NOTE,
             parameter_units=json.dumps(self.metadata_units()),
@@ -556,6 +594,9 @@ class Trajectory:
         later = {name for group in pending for name in group.names}
         extra = {name: self.extra[name] for name in self.extra if name not in later}
         extra.update(changes.pop("extra", {}) or {})
+        stat_changes = {name: changes.pop(name) for name in _STAT_ATTRIBUTES if name in changes}
+        if stat_changes:
+            fields["stats"] = {**fields["stats"], **changes.pop("stats", {}), **stat_changes}
         for name in list(changes):
             if name not in fields:
                 extra[name] = changes.pop(name)
@@ -568,22 +609,28 @@ class Trajectory:
         return Trajectory(**fields, extra=extra, deferred=pending)
 
 
-def _deferred_energy(model: Model, control: Control, t: np.ndarray, v1: np.ndarray,
-                     rtol: float) -> DeferredColumns:
-    """The energy columns of a kinematic run, deferred: the integrals to the run's own rtol
-    (no finer than 1e-12); a run whose integrals exceed their budget keeps its motion and
-    its torque, power and kinetic energy, with NaN work and dissipated and a note in
-    ``info["energy_columns"]`` saying why."""
+def _stats(stats: Mapping[str, Any] | None, **given: Any) -> Mapping[str, Any]:
+    """The read-only stats of a run: ``stats`` with the keywords given (not None) on top;
+    engine and method are required, rtol and atol default to NaN, nfev to 0."""
+    merged = dict(stats or {})
+    merged.update({k: v for k, v in given.items() if v is not None})
+    for name in ("engine", "method"):
+        if name not in merged:
+            raise InvalidParameterError(f"a trajectory needs its {name} (keyword or stats)")
+        merged[name] = str(merged[name])
+    for name in ("rtol", "atol"):
+        merged[name] = float(merged.get(name, float("nan")))
+    merged["nfev"] = int(merged.get("nfev", 0))
+    return types.MappingProxyType(_json_ready(merged))
 
-    def compute():
-        try:
-            return kinematic_energy_columns(model, control, t, v1,
-                                            rtol=max(float(rtol), 1e-12)), None
-        except IntegrationError as error:
-            pointwise = kinematic_energy_columns(model, control, t, v1, integrate=False)
-            return pointwise, ("energy_columns", f"work and dissipated not computed: {error}")
 
-    return DeferredColumns(ENERGY_COLUMNS, compute)
+def _events(events: Any) -> tuple[Event, ...]:
+    """The events as a tuple of :class:`Event` sorted by time (stable)."""
+    events = tuple(events)
+    bad = [e for e in events if not isinstance(e, Event)]
+    if bad:
+        raise InvalidParameterError(f"events must be Event objects, got {bad[0]!r}")
+    return tuple(sorted(events, key=lambda e: e.t))
 
 
 def _read_csv(path: Path) -> tuple[list[str], str, np.ndarray]:

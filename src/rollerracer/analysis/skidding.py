@@ -1,7 +1,8 @@
 """After the slip onset: the continued stick/slip run, and what becomes of the speed-up.
 
-:func:`continued_run` runs a problem twice over [0, t_end] -- ideal (knife edges that never
-give) and skidding (Coulomb friction, :mod:`rollerracer.engines.skidding`) -- and reports the
+:func:`continued_run` runs a problem twice over [0, t_end] through ``simulate(...,
+engine="skidding")`` -- ideal (a floor whose friction cone is never left) and skidding
+(Coulomb friction, :mod:`rollerracer.engines.skidding`) -- and reports the
 onset, the fraction of the time each wheel pair slipped, the distance the hinge lost against the
 ideal run and the energy that skidding dissipated.
 
@@ -31,10 +32,12 @@ from typing import Any
 import numpy as np
 
 from ..control import Control, Harmonic
-from ..engines.skidding import SkidRun, hybrid_run, normal_loads
+from ..engines.skidding import SkidRun, normal_loads
 from ..errors import InvalidParameterError
 from ..friction import Coulomb
 from ..params import PhysicalParams
+from ..simulation import simulate
+from ..trajectory import Trajectory
 
 __all__ = [
     "ContinuedRun",
@@ -47,6 +50,11 @@ __all__ = [
 
 #: the classes of :func:`speed_law`
 KINDS = ("terminal", "growing", "no slip")
+#: the floor of the ideal run: lateral forces up to 1e300 held, so the pairs never slip (the
+#: hybrid run stays in its stick-stick mode, the paper's knife edges)
+_NEVER_SLIPS = Coulomb(mu=1.0, normal_loads=(1e300, 1e300))
+#: the events of the skidding engine that switch a pair's mode
+_SWITCHES = ("skid_start", "skid_stop", "skid_reverse")
 
 
 def _physical(params: Any) -> PhysicalParams:
@@ -110,13 +118,50 @@ class ContinuedRun:
         return data
 
 
-def switches_per_period(run: SkidRun, period: float) -> np.ndarray:
+def switch_times(run: Trajectory | SkidRun) -> np.ndarray:
+    """The times of the mode switches of a skidding run (its events; not the pairs slipping
+    from t = 0), or of the hybrid run of :mod:`rollerracer.engines.skidding`."""
+    if isinstance(run, SkidRun):
+        return np.array([s.t for s in run.switches])
+    return np.array([e.t for e in run.events_of(*_SWITCHES) if not e.detail.get("initial")])
+
+
+def segments(run: Trajectory) -> list[tuple[float, float, bool, bool]]:
+    """(t_start, t_stop, pair 1 slips, pair 2 slips) of every mode interval of a skidding
+    run, from its events (each gives the mode after it)."""
+    out: list[tuple[float, float, bool, bool]] = []
+    start, mode = 0.0, (False, False)
+    for event in run.events_of(*_SWITCHES):
+        if event.t > start:
+            out.append((start, event.t, *mode))
+        start, mode = event.t, (bool(event.detail["mode"][0]), bool(event.detail["mode"][1]))
+    out.append((start, float(run.t[-1]), *mode))
+    return out
+
+
+def slip_time(run: Trajectory, start: float = 0.0) -> tuple[float, float, float]:
+    """Time from ``start`` during which pair 1, pair 2, and either pair slipped (exact, from
+    the events)."""
+    totals = [0.0, 0.0, 0.0]
+    for a, b, slip1, slip2 in segments(run):
+        length = max(0.0, b - max(a, start))
+        totals[0] += length * slip1
+        totals[1] += length * slip2
+        totals[2] += length * (slip1 or slip2)
+    return totals[0], totals[1], totals[2]
+
+
+def switches_per_period(run: Trajectory | SkidRun, period: float) -> np.ndarray:
     """Number of mode switches in each complete period of the run."""
     periods = int(math.floor(run.t[-1] / period + 1e-9))
     if periods == 0:
         return np.zeros(0, dtype=int)
-    times = [s.t for s in run.switches]
-    return np.histogram(times, bins=periods, range=(0.0, periods * period))[0]
+    return np.histogram(switch_times(run), bins=periods, range=(0.0, periods * period))[0]
+
+
+def _skidding_run(physical: PhysicalParams, control: Any, friction: Coulomb, t_end: float,
+                  **options: Any) -> Trajectory:
+    return simulate(physical, control, t_end, engine="skidding", friction=friction, **options)
 
 
 def continued_run(
@@ -134,34 +179,36 @@ def continued_run(
 ) -> ContinuedRun:
     """Skid over [0, t_end] and compare with the ideal run (see :class:`ContinuedRun`)."""
     physical = _physical(params)
-    limits = _limits(friction, physical)
-    times = np.array([0.0, float(t_end)])
-    initial = dict(v1_0=v1_0, psi_0=psi_0, x_0=x_0, y_0=y_0, rtol=rtol, atol=atol)
-    skid = hybrid_run(physical, control, limits, times, **initial)
-    ideal = hybrid_run(physical, control, (math.inf, math.inf), times, **initial)
-    first = skid.first_slip
-    slip1, slip2, either = skid.slip_time()
+    _limits(friction, physical)
+    t_end = float(t_end)
+    initial = dict(v1_0=v1_0, psi_0=psi_0, x_0=x_0, y_0=y_0, rtol=rtol, atol=atol,
+                   t_eval=[0.0, t_end])
+    skid = _skidding_run(physical, control, friction, t_end, **initial)
+    ideal = _skidding_run(physical, control, _NEVER_SLIPS, t_end, **initial)
+    onset = skid.events_of("slip_onset")
+    slip1, slip2, either = slip_time(skid)
     per_period = switches_per_period(skid, control.period)
+    switches = int(switch_times(skid).size)
     return ContinuedRun(
-        t_end=float(t_end),
+        t_end=t_end,
         mu=friction.mu,
         normal_loads=normal_loads(friction, physical),
-        onset_t=None if first is None else first.t,
-        onset_pair=None if first is None else first.pair,
+        onset_t=onset[0].t if onset else None,
+        onset_pair=int(onset[0].detail["pair"]) if onset else None,
         slip_fraction_1=slip1 / t_end,
         slip_fraction_2=slip2 / t_end,
         slip_fraction_any=either / t_end,
-        distance_ideal=float(ideal.path[-1]),
-        distance_skidding=float(skid.path[-1]),
-        distance_lost=float(ideal.path[-1] - skid.path[-1]),
+        distance_ideal=float(ideal["path_length"][-1]),
+        distance_skidding=float(skid["path_length"][-1]),
+        distance_lost=float(ideal["path_length"][-1] - skid["path_length"][-1]),
         v1_ideal=float(ideal.v1[-1]),
         v1_skidding=float(skid.v1[-1]),
-        hinge_work_ideal=float(ideal.hinge_work[-1]),
-        hinge_work_skidding=float(skid.hinge_work[-1]),
-        skid_dissipation=float(skid.skidding[-1]),
-        viscous_dissipation=float(skid.viscous[-1]),
-        switches=len(skid.switches),
-        max_switches_per_period=int(per_period.max()) if per_period.size else len(skid.switches),
+        hinge_work_ideal=float(ideal["hinge_work"][-1]),
+        hinge_work_skidding=float(skid["hinge_work"][-1]),
+        skid_dissipation=float(skid["skid_dissipation"][-1]),
+        viscous_dissipation=float(skid["viscous_dissipation"][-1]),
+        switches=switches,
+        max_switches_per_period=int(per_period.max()) if per_period.size else switches,
     )
 
 
@@ -244,28 +291,26 @@ def speed_law(
         InvalidParameterError: reduced-only parameters, or fewer than 10 periods.
     """
     physical = _physical(params)
-    limits = _limits(friction, physical)
+    _limits(friction, physical)
     if isinstance(periods, bool) or not isinstance(periods, int) or periods < 10:
         raise InvalidParameterError(f"periods must be an integer >= 10, got {periods!r}")
     T = control.period
     per = 64
     times = np.linspace(0.0, periods * T, periods * per + 1)
-    run = hybrid_run(physical, control, limits, times, v1_0=v1_0, phi_0=phi_0, dphi_0=dphi_0,
-                     rtol=rtol, atol=atol)  # fmt: skip
+    run = _skidding_run(physical, control, friction, periods * T, t_eval=times, v1_0=v1_0,
+                        phi_0=phi_0, dphi_0=dphi_0, rtol=rtol, atol=atol)  # fmt: skip
     strobe = run.v1[::per]
     last = slice((periods - 1) * per, periods * per + 1)
     t_last, v_last = run.t[last], run.v1[last]
     mean_v1 = float(np.trapezoid(v_last, t_last) / T)
-    path_speed = float((run.path[-1] - run.path[-1 - per]) / T)
+    path = run["path_length"]
+    path_speed = float((path[-1] - path[-1 - per]) / T)
     last_change = float(abs(strobe[-1] - strobe[-2]) / max(abs(strobe[-1]), 1e-300))
     start_last = (periods - 1) * T
-    slip1 = slip2 = 0.0
-    for a, b, s1, s2 in run.segments:
-        overlap = max(0.0, min(b, periods * T) - max(a, start_last))
-        slip1 += overlap * s1
-        slip2 += overlap * s2
-    switches_last = sum(1 for s in run.switches if s.t >= start_last)
-    kind = "no slip" if not run.switches and not run.slip1[0] and not run.slip2[0] else (
+    slip1, slip2, _ = slip_time(run, start_last)
+    switch_t = switch_times(run)
+    switches_last = int(np.count_nonzero(switch_t >= start_last))
+    kind = "no slip" if not run.events_of(*_SWITCHES) else (
         "terminal" if last_change < tol else "growing"
     )
     terminal = mean_v1 if kind == "terminal" else None

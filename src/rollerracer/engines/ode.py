@@ -11,14 +11,9 @@ h2), the four wheel angles of (2.2):
 
 ``rtol`` and ``atol`` are solve_ivp's local error tolerances on that state.
 
-Work budget (``max_steps``).  Before it starts, the engine estimates a lower bound of the
-steps the run needs -- two per period of a non-constant control (a step resolves at most half
-an oscillation) and, for the explicit methods, int |A - C| dt / 7 (the stability limit
-h |A - C| <= 7 of DOP853; RK45 and RK23 need more) -- and refuses when it exceeds
-``max_steps``.  While stepping it counts the steps, and after :data:`PROJECT_AFTER` steps it
-also refuses when the rate so far projects more than ``PROJECTION_FACTOR * max_steps`` steps
-over [0, t_end] (steps so small that the run would not end).  Raise ``max_steps`` to allow
-longer runs.
+Work budget (``max_steps``): the budget of :mod:`.driver` (an estimate of the steps and
+the output samples before the run, the count and its projection during it), shared with the
+torque and skidding engines.  Raise ``max_steps`` to allow longer runs.
 """
 
 from __future__ import annotations
@@ -31,10 +26,12 @@ import numpy as np
 from scipy.integrate import BDF, DOP853, LSODA, RK23, RK45, Radau
 
 from .._validate import finite_float
-from ..errors import BudgetError, IntegrationError, InvalidParameterError
+from ..errors import IntegrationError, InvalidParameterError
 from ..model import kinematics
 from ..trajectory import Trajectory
 from .base import Engine, Problem, register_engine
+from .columns import kinematic_trajectory
+from .driver import DEFAULT_MAX_STEPS, EXPLICIT, StepBudget, estimate_steps, sample_dense
 
 __all__ = ["ODE", "METHODS", "check_tolerances", "check_solver_options", "DEFAULT_MAX_STEPS",
            "minimum_steps"]
@@ -43,14 +40,6 @@ __all__ = ["ODE", "METHODS", "check_tolerances", "check_solver_options", "DEFAUL
 _SOLVERS = {"DOP853": DOP853, "RK45": RK45, "RK23": RK23, "Radau": Radau, "BDF": BDF,
             "LSODA": LSODA}
 METHODS = tuple(_SOLVERS)
-#: explicit methods: their steps are bounded by stability, h |A - C| <= _STABILITY
-_EXPLICIT = ("DOP853", "RK45", "RK23")
-_STABILITY = 7.0
-#: default step budget of the ODE engine (fig5 over t = 4000 takes about 44,000 steps)
-DEFAULT_MAX_STEPS = 50_000
-#: steps after which the rate of progress is projected over [0, t_end] (every 100 steps)
-PROJECT_AFTER = 500
-PROJECTION_FACTOR = 2.0
 #: horizons (in periods) beyond which ``engine="auto"`` prefers the periodic engine
 AUTO_PERIODIC_AFTER = 50
 
@@ -87,9 +76,9 @@ class ODE(Engine):
     Options:
         method: one of :data:`METHODS` (scipy's solvers of those names).
         rtol, atol: the solver's local error tolerances (0 < rtol < 1, atol > 0).
-        max_steps: the step budget (an integer >= 1, default :data:`DEFAULT_MAX_STEPS`): a run
-            whose lower-bound estimate exceeds it is refused before it starts, one that reaches
-            it (or projects more than twice as many steps) stops with an IntegrationError.
+        max_steps: the step budget (an integer >= 1, default :data:`DEFAULT_MAX_STEPS`; see
+            :mod:`.driver`): a run whose estimate exceeds it is refused before it starts, one
+            that reaches it (or projects more than twice as much) stops with a BudgetError.
     """
 
     method: str = "DOP853"
@@ -143,65 +132,33 @@ class ODE(Engine):
 
         y0 = [state.v1, state.psi, state.x, state.y] + ([0.0] * 4 if wheels else [])
         t_end = float(times[-1])
-        needed = minimum_steps(problem, t_end, self.method)
-        if needed > self.max_steps:
-            raise BudgetError(
-                f"the run needs at least {needed:.3g} steps of {self.method} over "
-                f"[0, {t_end:g}] ({_why(problem, t_end, self.method)}), more than "
-                f"max_steps={self.max_steps}: raise max_steps, shorten t_end"
-                + (" or use an implicit method (Radau, BDF, LSODA)"
-                   if self.method in _EXPLICIT else ""),
-                "max_steps",
-            )
-        states, nfev = self._integrate(rhs, y0, times, t_end)
-        return Trajectory.from_states(
-            model, control, times, states, engine=self.name, method=self.method,
-            rtol=self.rtol, atol=self.atol, nfev=nfev,
+        budget = StepBudget(
+            self.max_steps, t_end, minimum_steps(problem, t_end, self.method, self.rtol),
+            samples=times.size, what=f"steps of {self.method}",
+            why=_why(problem, t_end, self.method),
+            hint=" or use an implicit method (Radau, BDF, LSODA)"
+            if self.method in EXPLICIT else "",
         )  # fmt: skip
+        states = self._integrate(rhs, y0, times, budget)
+        stats = {"engine": self.name, "method": self.method, "rtol": self.rtol,
+                 "atol": self.atol, "nfev": budget.nfev, **budget.stats()}
+        return kinematic_trajectory(model, control, times, states, stats=stats)
 
-    def _integrate(self, rhs, y0, times: np.ndarray, t_end: float) -> tuple[np.ndarray, int]:
+    def _integrate(self, rhs, y0, times: np.ndarray, budget: StepBudget) -> np.ndarray:
         """Step the solver to t_end, sampling its dense output at ``times``; budgeted."""
+        t_end = budget.t_end
         with np.errstate(all="ignore"):
             solver = _SOLVERS[self.method](rhs, 0.0, y0, t_end, rtol=self.rtol, atol=self.atol)
             out = np.empty((len(y0), times.size))
             k = int(np.searchsorted(times, 0.0, side="right"))  # samples at t = 0
             out[:, :k] = np.asarray(y0, dtype=float)[:, None]
-            steps = 0
-            while solver.status == "running":
-                if steps >= self.max_steps:
-                    raise BudgetError(
-                        f"stopped at t = {solver.t:.6g} of {t_end:g} after max_steps="
-                        f"{self.max_steps} steps of {self.method}: raise max_steps",
-                        "max_steps",
-                    )
-                if steps >= PROJECT_AFTER and steps % 100 == 0:
-                    projected = steps * t_end / solver.t if solver.t > 0 else math.inf
-                    if projected > PROJECTION_FACTOR * self.max_steps:
-                        raise BudgetError(
-                            f"at t = {solver.t:.6g} after {steps} steps of {self.method} the "
-                            f"run projects {projected:.3g} steps over [0, {t_end:g}], more "
-                            f"than {PROJECTION_FACTOR:g} x max_steps={self.max_steps}: the "
-                            "steps are too small (raise max_steps or shorten t_end)",
-                            "max_steps",
-                        )
-                message = solver.step()
-                steps += 1
-                if solver.status == "failed":
-                    raise IntegrationError(
-                        f"integration failed at t = {solver.t:.6g}: {message}")
-                if not np.all(np.isfinite(solver.y)):
-                    raise IntegrationError(
-                        f"integration produced non-finite values (overflow) at t = "
-                        f"{solver.t:.6g}"
-                    )
-                j = int(np.searchsorted(times, solver.t, side="right"))
-                if j > k:
-                    out[:, k:j] = solver.dense_output()(times[k:j])
-                    k = j
+            for _, t, dense in budget.steps_of(solver):
+                k = sample_dense(out, times, k, t, dense)
             out[:, k:] = solver.y[:, None]
+            budget.absorb(solver)
         if not np.all(np.isfinite(out)):
             raise IntegrationError("integration produced non-finite values (overflow)")
-        return out, int(solver.nfev)
+        return out
 
 
 def check_budget(name: str, value) -> int:
@@ -224,20 +181,17 @@ def _rates(problem: Problem) -> tuple[float, float]:
     return bool(np.any(dphi != 0.0)), stiffness
 
 
-def minimum_steps(problem: Problem, t_end: float, method: str) -> float:
-    """A lower bound of the steps a run over [0, t_end] takes (see the module docstring)."""
+def minimum_steps(problem: Problem, t_end: float, method: str, rtol: float = 1e-10) -> float:
+    """The estimated steps of a run over [0, t_end] (:func:`.driver.estimate_steps`)."""
     varying, stiffness = _rates(problem)
     periods = t_end / float(problem.control.period)
-    steps = 2.0 * periods if varying else 1.0
-    if method in _EXPLICIT:
-        steps = max(steps, stiffness * periods / _STABILITY)
-    return steps
+    return estimate_steps(periods, method, rtol, varying=varying, stiffness=stiffness)
 
 
 def _why(problem: Problem, t_end: float, method: str) -> str:
     varying, stiffness = _rates(problem)
     periods = t_end / float(problem.control.period)
     text = f"{periods:.3g} periods of the control"
-    if method in _EXPLICIT:
+    if method in EXPLICIT:
         text += f", int |A - C| dt = {stiffness * periods:.3g} (stiff)"
     return text

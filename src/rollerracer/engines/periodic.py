@@ -33,9 +33,11 @@ phi'): each is u P(s) + Q(s) over a period with Chebyshev antiderivatives P, Q
 
 Work budget.  Before it starts, the engine refuses a run of more than ``max_periods`` periods,
 and one whose planar quadratures would take more than ``max_work`` work units (integrand
-values and Chebyshev terms of the node tables, estimated for the composite rule from the nodes
-per period at the largest start speed of the run: :func:`check_periodic_budget`; an upper
-bound where steepest descent takes over).
+values and Chebyshev terms of the node tables: :func:`check_periodic_budget`).  The estimate
+follows the start speed u_n over the run (sampled at a few dozen periods, linearly and
+geometrically spaced, and integrated over n): the composite rule's nodes at u_n, or the
+steepest-descent rule's fixed cost per period where it takes over, plus the samples.  The
+Trajectory's ``stats`` gives the estimate and the work done (``estimate``, ``work``).
 
 Cost: without friction u_n grows linearly with n; the composite rule's nodes per period grow
 with it up to u_min (about 620 for fig5), and from there the cost per period is constant.
@@ -52,8 +54,8 @@ import numpy as np
 from ..errors import BudgetError
 from ..model import PANEL_NODES, PeriodMap, period_map
 from ..model.period_map import chebyshev_values, phase_limit
-from ..trajectory import Trajectory
 from .base import Engine, Problem, register_engine
+from .columns import kinematic_trajectory
 from .ode import AUTO_PERIODIC_AFTER, check_budget, check_tolerances
 from .oscillatory import SpeedSplit
 
@@ -150,30 +152,42 @@ class Periodic(Engine):
         """
         model, control, state = problem.model, problem.control, problem.state
         times = np.asarray(times, dtype=float)
-        check_periodic_budget(float(times[-1]) / float(control.period), self.max_periods)
+        periods = float(times[-1]) / float(control.period)
+        check_periodic_budget(periods, self.max_periods)
         pm = period_map(model, control) if pmap is None else pmap
-        check_periodic_budget(float(times[-1]) / pm.period, self.max_periods, pm,
-                              state.v1, quadrature_tolerance(self.rtol), self.max_work)
+        tol = quadrature_tolerance(self.rtol)
+        n_last = int(pm.split_time(times[-1:])[0][0])
+        split = SpeedSplit(pm, tol, _speed_range(pm, state.v1, n_last))
+        estimate = check_periodic_budget(float(times[-1]) / pm.period, self.max_periods, pm,
+                                         state.v1, tol, self.max_work, split=split,
+                                         samples=times.size)
         info: dict = {}
-        states, nfev = _states(pm, times, problem.physical, quadrature_tolerance(self.rtol),
-                               v1_0=state.v1, psi_0=state.psi, x_0=state.x, y_0=state.y,
-                               info=info)
-        return Trajectory.from_states(model, control, times, states, engine=self.name,
-                                      method=METHOD, rtol=self.rtol, atol=float("nan"),
-                                      nfev=nfev, info=info)
+        work: dict = {}
+        states, nfev = _states(pm, times, problem.physical, tol, v1_0=state.v1,
+                               psi_0=state.psi, x_0=state.x, y_0=state.y, info=info,
+                               split=split, work=work)
+        stats = {"engine": self.name, "method": METHOD, "rtol": self.rtol,
+                 "atol": float("nan"), "nfev": nfev, "periods": n_last + 1,
+                 "estimate": estimate, "estimate_of": "work", "work": nfev + work["tables"],
+                 "budget": {"max_periods": self.max_periods, "max_work": self.max_work},
+                 "samples": int(times.size)}
+        return kinematic_trajectory(model, control, times, states, stats=stats, info=info)
 
 
 def check_periodic_budget(periods: float, max_periods: int, pm: PeriodMap | None = None,
                           v1_0: float = 0.0, tol: float = 1e-13,
-                          max_work: int | None = None) -> float:
+                          max_work: int | None = None, *, split: SpeedSplit | None = None,
+                          samples: int = 0) -> float:
     """Refuse (BudgetError) more than ``max_periods`` periods, or (given the period map)
     an estimated work above ``max_work``; return the estimate (0 without the period map).
 
     The work counts one unit per integrand value of the planar quadratures and one per
-    Chebyshev term evaluated for the tables of quadrature nodes: with N nodes per period at
-    the largest start speed |u_n| of the run (u_n is monotone in n: first or last period),
-    P periods and Chebyshev degree d, at most P N + B N 4 d with B = min(P, P N / batch + 1)
-    batches (each batch of periods shares one table).
+    Chebyshev term evaluated for the tables of quadrature nodes.  The start speed u_n of
+    period n is evaluated at a few dozen periods (linearly and geometrically spaced), the cost
+    of a period there is N(u_n) nodes of the composite rule (or, given ``split``, the fixed
+    cost of steepest descent where it takes over), and the costs are integrated over n; each
+    batch of composite periods adds its table, N 4 (d + 1) terms for Chebyshev degree d; each
+    of the ``samples`` output samples adds a partial panel (at most 24 nodes).
     """
     if not periods <= max_periods:
         raise BudgetError(
@@ -184,29 +198,49 @@ def check_periodic_budget(periods: float, max_periods: int, pm: PeriodMap | None
     if pm is None or max_work is None:
         return 0.0
     count = int(periods) + 1
+    n = np.unique(np.concatenate([
+        np.linspace(0.0, count - 1, 33), np.geomspace(1.0, count, 33) - 1.0,
+    ]).round())  # fmt: skip
     with np.errstate(all="ignore"):
-        u = pm.v1_at_period_starts(v1_0, np.array([0, count - 1]))
-        top = float(np.max(np.abs(u)))
-        panels = pm.panel_count(np.array([top]), tol) if np.isfinite(top) else np.array([-1])
-    nodes = float(panels[0]) * PANEL_NODES if np.isfinite(top) and panels[0] > 0 else np.inf
+        u = np.asarray(pm.v1_at_period_starts(v1_0, n.astype(np.int64)), dtype=float)
+        finite = bool(np.all(np.isfinite(u)))
+        panels = (np.asarray(pm.panel_count(np.abs(u), tol), dtype=float) if finite
+                  else np.array([np.inf]))  # fmt: skip
+    nodes = panels * PANEL_NODES if finite and np.all(panels > 0) else np.full(n.size, np.inf)
+    rule = (np.asarray(split.uses_rule(u), bool) if split is not None and finite
+            else np.zeros(n.size, bool))  # fmt: skip
+    cost = np.where(rule, split.period_evaluations if split is not None else 0, nodes)
+    composite = np.where(rule, 0.0, nodes)
+    top = float(np.max(np.abs(u))) if finite else np.inf
+
+    def over_periods(values):
+        return float(np.trapezoid(values, n) + values[-1]) if n.size > 1 else float(values[0])
+
     degree = max(getattr(pm, name).degree() for name in ("Ia", "Ib", "K1", "K2"))
-    batches = min(count, count * nodes / _BATCH_BUDGET + 1)
-    work = count * nodes + batches * nodes * 4 * (degree + 1)
+    composite_work = over_periods(composite)
+    composite_periods = over_periods((~rule).astype(float))
+    batches = min(composite_periods, composite_work / _BATCH_BUDGET + 1)
+    work = (over_periods(cost) + batches * float(np.max(composite, initial=0.0)) * 4
+            * (degree + 1) + 24.0 * samples
+            + (split.setup_evaluations() if split is not None else 0))
     if not work <= max_work:
         raise BudgetError(
             f"the planar quadratures of the run would take about {work:.3g} work units "
-            f"({count} periods, start speeds up to |v1| = {top:.3g}, {nodes:.3g} nodes per "
-            f"period), more than max_work={max_work}: raise max_work, shorten t_end or use "
-            "the ODE engine",
+            f"({count} periods, start speeds up to |v1| = {top:.3g}, up to "
+            f"{float(np.max(composite, initial=0.0)):.3g} nodes per composite period), more "
+            f"than max_work={max_work}: raise max_work, shorten t_end or use the ODE engine",
             "max_work",
         )
     return work
 
 
-def _states(pm: PeriodMap, times, physical, tol, *, v1_0, psi_0, x_0, y_0, info=None):
+def _states(pm: PeriodMap, times, physical, tol, *, v1_0, psi_0, x_0, y_0, info=None,
+            split=None, work=None):
     """States (v1, psi, x, y[, wheel angles]) at ``times`` and the integrand evaluations.
 
-    ``info`` (a dict) receives how many periods each quadrature did and the switch speeds.
+    ``info`` (a dict) receives how many periods each quadrature did and the switch speeds;
+    ``work`` (a dict) the Chebyshev terms of the node tables (``"tables"``).  ``split`` is
+    the :class:`SpeedSplit` of the run (built here when None).
     """
     T = pm.period
     c1 = pm.model.params.c1
@@ -216,7 +250,10 @@ def _states(pm: PeriodMap, times, physical, tol, *, v1_0, psi_0, x_0, y_0, info=
     v1 = np.exp(Ia_s) * (u_of + Ib_s)
     K1T, K2T = float(pm.K1(T)), float(pm.K2(T))
     n_last = int(n_of[-1])
-    split = SpeedSplit(pm, tol, _speed_range(pm, v1_0, n_last))
+    if split is None:
+        split = SpeedSplit(pm, tol, _speed_range(pm, v1_0, n_last))
+    degree = max(getattr(pm, name).degree() for name in ("Ia", "Ib", "K1", "K2"))
+    tables = 0
 
     n_samples = times.size
     psi_start = np.empty(n_samples)  # psi(n_k T)
@@ -256,6 +293,7 @@ def _states(pm: PeriodMap, times, physical, tol, *, v1_0, psi_0, x_0, y_0, info=
         row = np.full(n.size, -1)  # row of each composite period in per_panel
         if composite.size:
             per_panel = pm.panel_integrals(u[composite], panels)  # (periods, panels)
+            tables += panels * PANEL_NODES * 4 * (degree + 1)
             nfev += per_panel.size * PANEL_NODES
             W[composite] = per_panel.sum(axis=1)
             row[composite] = np.arange(composite.size)
@@ -299,6 +337,8 @@ def _states(pm: PeriodMap, times, physical, tol, *, v1_0, psi_0, x_0, y_0, info=
         u_total.add(float(np.sum(u)))
         n0 = int(n[-1]) + 1
 
+    if work is not None:
+        work["tables"] = tables
     if info is not None:
         info["steepest_descent_periods"] = counts["steepest_descent"]
         info["composite_periods"] = counts["composite"]

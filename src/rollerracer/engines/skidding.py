@@ -30,12 +30,22 @@ and each mode gives phi'' (the ``driven_`` functions of the generated module, th
 equations solved for phi'' instead of tau).  The events are the same.  While both pairs stick,
 the knife edges are singular where S1 = c1 cos phi + c2 = 0; the run stops there with an error.
 
+**Work budget.**  ``max_steps`` is the step budget of :mod:`.driver`, as the ode engine's;
+every mode switch (a restart of the solver) counts one unit of it too, so a run that chatters
+(switches ever closer together) is stopped by the same budget that bounds the steps.
+
+**Events.**  The engine's Trajectory carries the switches as events: ``skid_start`` (a pair
+starts to slip; at t = 0 for a pair that slips from the start), ``skid_stop``,
+``skid_reverse``, each with the pair and the mode after it, and ``slip_onset`` at the first
+slip.
+
 **Wheels.**  When the wheel radii are known the four wheel angles are integrated too (they roll
 without slipping along the wheel planes; a lateral skid does not turn them).
 """
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass, field
 from typing import ClassVar
@@ -51,14 +61,16 @@ from ..friction import Coulomb
 from ..hinge_control import is_torque_control
 from ..model import _generated_skid as gen
 from ..params import PhysicalParams
-from ..trajectory import WHEEL_COLUMNS, Trajectory, register_column
+from ..trajectory import WHEEL_COLUMNS, Event, Trajectory, register_column
 from .base import Engine, Problem, register_engine
-from .ode import check_solver_options
+from .driver import DEFAULT_MAX_STEPS, StepBudget, estimate_steps
+from .ode import check_budget, check_solver_options
 from .torque import default_hinge_state
 
 __all__ = [
     "Skidding",
     "skid_trajectory",
+    "skid_events",
     "SkidRun",
     "Switch",
     "hybrid_run",
@@ -173,6 +185,8 @@ class SkidRun:
         wheels: the wheel angles phi11, phi12, phi21, phi22 (shape (4, n)) when the wheel
             radii are known, else None.
         driven: True when the hinge was driven by a torque (phi a coordinate).
+        initial_mode: (pair 1 slips, pair 2 slips) at t = 0.
+        stats: the work of the run (steps, switches, the estimate and the budget).
     """
 
     t: np.ndarray
@@ -202,6 +216,8 @@ class SkidRun:
     nfev: int = 0
     wheels: np.ndarray | None = None
     driven: bool = False
+    initial_mode: tuple[bool, bool] = (False, False)
+    stats: dict = field(default_factory=dict)
 
     def slip_time(self) -> tuple[float, float, float]:
         """Time during which pair 1, pair 2, and either pair slipped (exact, from the segments)."""
@@ -442,23 +458,24 @@ def hybrid_run(
     rtol: float = 1e-10,
     atol: float = 1e-12,
     width: float | None = None,
-    max_switches: int | None = None,
+    max_steps: int = DEFAULT_MAX_STEPS,
     method: str = "DOP853",
     scan: int = SCAN_PER_PERIOD,
 ) -> SkidRun:
     """Integrate the stick/slip motion and sample it at ``times`` (increasing, from 0).
 
     ``limits`` = (mu N1, mu N2) (``math.inf`` for a pair that never slips); ``width`` selects
-    the smooth law (module docstring), integrated with Radau.  ``max_switches`` (default 100
-    per period of the control plus 100) bounds the mode switches; ``scan`` is the number of
+    the smooth law (module docstring), integrated with Radau.  ``max_steps`` bounds the steps
+    and the mode switches together (:mod:`.driver`); ``scan`` is the number of
     points per period at which the event functions are checked for a crossing.  ``control``
     prescribes phi(t), or gives the hinge torque (then ``phi_0``, ``dphi_0`` start the hinge;
     defaults: a servo's reference at t = 0, else 0; ignored for a prescribed angle).  The
     wheel angles are integrated when ``physical`` gives both wheel radii.
 
     Raises:
-        IntegrationError: the integrator fails, or a burst of switches at one instant or more
-            than ``max_switches`` switches (chattering).
+        BudgetError: the steps and switches exceed ``max_steps`` (or are estimated to).
+        IntegrationError: the integrator fails, or a burst of switches at one instant
+            (chattering).
     """
     times = np.asarray(times, dtype=float)
     args = physical_arguments(physical)
@@ -467,8 +484,6 @@ def hybrid_run(
     t_end = float(times[-1])
     period = control.period
     spacing = period / scan
-    if max_switches is None:
-        max_switches = 100 * int(math.ceil(t_end / period)) + 100
     y = np.zeros(dyn.size)
     y[[V1, PSI, X, Y]] = v1_0, psi_0, x_0, y_0
     if dyn.driven:
@@ -483,23 +498,25 @@ def hybrid_run(
     else:
         mode, signs = (True, True), (0.0, 0.0)
         solver_class = SOLVERS["Radau"]
+    initial_mode = (bool(mode[0]), bool(mode[1]))
+    periods = t_end / period
+    budget = StepBudget(
+        max_steps, t_end, estimate_steps(periods, solver_class.__name__, rtol),
+        samples=times.size, what=f"steps of {solver_class.__name__}",
+        why=f"{periods:.3g} periods of the control",
+    )  # fmt: skip
     samples: list[tuple[np.ndarray, np.ndarray, tuple, tuple]] = []
     switches: list[Switch] = []
     segments: list[tuple[float, float, bool, bool]] = []
-    t0, nfev, burst = 0.0, 0, 0
+    t0, burst = 0.0, 0
     while True:
         solver = solver_class(dyn.rhs(mode, signs), t0, y, t_end, rtol=rtol, atol=atol)
         seg_t, seg_y, hit = [], [], None
-        while solver.status == "running":
-            # Radau's numerical Jacobian (smooth law) keeps growing its difference factor along
-            # state components the right-hand side does not depend on (the running integrals,
-            # the wheel angles): harmless overflows there
-            with np.errstate(over="ignore"):
-                message = solver.step()
-            if solver.status == "failed":
-                raise IntegrationError(f"skidding run failed at t = {solver.t:.6g}: {message}")
-            t_old, t_new = solver.t_old, solver.t
-            dense = solver.dense_output()
+        # Radau's numerical Jacobian (smooth law) keeps growing its difference factor along
+        # state components the right-hand side does not depend on (the running integrals,
+        # the wheel angles): harmless overflows there
+        steps = budget.steps_of(solver, failure="skidding run failed", ignore_overflow=True)
+        for t_old, t_new, dense in steps:
             if dyn.driven:
                 _check_regular(dyn, t_old, t_new, dense, spacing)
             hit = None if width is not None else _first_event(
@@ -515,7 +532,7 @@ def hybrid_run(
                 seg_y.append(dense(inside).reshape(dyn.size, -1))
             if hit is not None:
                 break
-        nfev += solver.nfev
+        budget.absorb(solver)
         if seg_t:
             samples.append((np.concatenate(seg_t), np.concatenate(seg_y, axis=1), mode, signs))
         segments.append((t0, hit[0] if hit is not None else t_end, mode[0], mode[1]))
@@ -527,13 +544,15 @@ def hybrid_run(
         mode, signs, kind = _switch(dyn, mode, signs, i, kind, t_stop, y)
         switches.append(Switch(t=t_stop, pair=i + 1, kind=kind))
         burst = burst + 1 if t_stop - t0 <= _BURST * period else 0
-        if burst > 20 or len(switches) > max_switches:
+        if burst > 20:
             raise IntegrationError(
                 f"chattering: {len(switches)} mode switches by t = {t_stop:.9g} "
                 f"({burst} at one instant); the friction law has no regular continuation here"
             )
+        budget.switch(t_stop)
         t0 = t_stop
-    return _assemble(dyn, samples, switches, segments, limits, nfev)
+    run = _assemble(dyn, samples, switches, segments, limits, budget.nfev)
+    return dataclasses.replace(run, initial_mode=initial_mode, stats=budget.stats())
 
 
 def _switch(dyn, mode, signs, i, kind, t, y):
@@ -609,7 +628,8 @@ class Skidding(Engine):
 
     Options: ``method`` (a step-by-step solver of scipy), ``rtol``, ``atol``, ``width`` (None:
     the hybrid Coulomb law; a positive number: the smooth law tanh(s / width)) and ``scan``
-    (points per period at which the switching conditions are checked).  The columns
+    (points per period at which the switching conditions are checked), ``max_steps`` (the
+    budget of steps and mode switches, :mod:`.driver`).  The columns
     ``lambda1``, ``lambda2`` hold the lateral forces on the pairs (lambda1 = F1,
     lambda2 = -F2): the knife-edge reactions while a pair sticks, the Coulomb force while it
     slips.
@@ -620,6 +640,7 @@ class Skidding(Engine):
     atol: float = 1e-12
     width: float | None = None
     scan: int = SCAN_PER_PERIOD
+    max_steps: int = DEFAULT_MAX_STEPS
 
     name: ClassVar[str] = "skidding"
     summary: ClassVar[str] = "stick/slip wheel pairs under Coulomb friction (needs friction=)"
@@ -634,6 +655,7 @@ class Skidding(Engine):
             object.__setattr__(self, "width", width)
         if isinstance(self.scan, bool) or not isinstance(self.scan, int) or self.scan < 8:
             raise InvalidParameterError(f"scan must be an integer >= 8, got {self.scan!r}")
+        object.__setattr__(self, "max_steps", check_budget("max_steps", self.max_steps))
 
     def check(self, problem: Problem) -> None:
         if not (problem.has_angle_control or is_torque_control(problem.control)):
@@ -668,6 +690,7 @@ class Skidding(Engine):
             physical, problem.control, limits, times, v1_0=state.v1, psi_0=state.psi,
             x_0=state.x, y_0=state.y, phi_0=state.phi, dphi_0=state.dphi, rtol=self.rtol,
             atol=self.atol, width=self.width, method=self.method, scan=self.scan,
+            max_steps=self.max_steps,
         )  # fmt: skip
         return skid_trajectory(
             run, problem, engine=self.name, method=self.method, rtol=self.rtol,
@@ -700,9 +723,39 @@ def skid_trajectory(run: SkidRun, problem: Problem, *, engine, method, rtol, ato
     }  # fmt: skip
     if run.driven:
         info["hinge"] = "torque-driven (phi is a coordinate)"
+    stats = {"engine": engine, "method": method, "rtol": rtol, "atol": atol,
+             "nfev": run.nfev, **run.stats}
     return Trajectory(
         t=run.t, phi=run.phi, dphi=run.dphi, v1=run.v1, v2=run.v2, omega=run.omega,
         psi=run.psi, x=run.x, y=run.y, lambda1=run.F1, lambda2=-run.F2, extra=extra,
-        params=problem.params, control=problem.control, engine=engine, method=method,
-        rtol=rtol, atol=atol, nfev=run.nfev, info=info,
+        params=problem.params, control=problem.control, stats=stats, info=info,
+        events=skid_events(run),
     )  # fmt: skip
+
+
+#: the event kind of each kind of :class:`Switch`
+_EVENT_KIND = {"slip": "skid_start", "stick": "skid_stop", "reverse": "skid_reverse"}
+
+
+def skid_events(run: SkidRun) -> tuple[Event, ...]:
+    """The switches of a stick/slip run as Trajectory events (module docstring).
+
+    Each carries ``pair`` (1 or 2) and ``mode``, [pair 1 slips, pair 2 slips] after it (so the
+    mode intervals follow from the events alone); a pair slipping from t = 0 gives a
+    ``skid_start`` at t = 0 with ``initial=True``; the first slip also a ``slip_onset``.
+    """
+    events: list[Event] = []
+    mode = [False, False]
+    for i in (0, 1):
+        if run.initial_mode[i]:
+            mode[i] = True
+            events.append(Event(0.0, "skid_start",
+                                {"pair": i + 1, "mode": list(mode), "initial": True}))
+    for switch in run.switches:
+        mode[switch.pair - 1] = switch.kind != "stick"
+        events.append(Event(switch.t, _EVENT_KIND[switch.kind],
+                            {"pair": switch.pair, "mode": list(mode)}))
+    first = next((e for e in events if e.kind == "skid_start"), None)
+    if first is not None:
+        events.append(Event(first.t, "slip_onset", {"pair": first.detail["pair"]}))
+    return tuple(events)

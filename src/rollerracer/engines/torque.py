@@ -10,7 +10,11 @@ State (phi, phi', v1, psi, x, y), integrated with solve_ivp:
 with m, tau0 and (2.6) generated from the derivation (:mod:`rollerracer.model.hinge`).  The
 trajectory has the columns of the kinematic model plus the energy columns.  The run stops with
 an error where the knife edges become singular (S1 = c1 cos phi + c2 = 0) or the hinge inertia
-m(phi) is not positive.  Wheel angles are not integrated by this engine.
+m(phi) is not positive (a sign change of S1 m between the ends of a step, located on the
+dense output).  Wheel angles are not integrated by this engine.
+
+Work budget (``max_steps``): the step budget of :mod:`.driver`, as the ode engine's (the
+steps the accuracy needs per period of the control, estimated before the run).
 """
 
 from __future__ import annotations
@@ -19,7 +23,8 @@ from dataclasses import dataclass
 from typing import ClassVar
 
 import numpy as np
-from scipy.integrate import solve_ivp
+from scipy.integrate import BDF, DOP853, LSODA, RK23, RK45, Radau
+from scipy.optimize import brentq
 
 from ..errors import IntegrationError, InvalidParameterError
 from ..hinge_control import Servo, is_torque_control
@@ -27,9 +32,13 @@ from ..model import kinematics
 from ..model.hinge import Hinge, driven_energy_columns, driven_rates
 from ..trajectory import Trajectory
 from .base import Engine, Problem, register_engine
-from .ode import check_solver_options
+from .driver import DEFAULT_MAX_STEPS, StepBudget, estimate_steps, sample_dense
+from .ode import check_budget, check_solver_options
 
 __all__ = ["Torque", "initial_hinge_state", "default_hinge_state"]
+
+_SOLVERS = {"DOP853": DOP853, "RK45": RK45, "RK23": RK23, "Radau": Radau, "BDF": BDF,
+            "LSODA": LSODA}
 
 
 def default_hinge_state(control, phi: float | None = None, dphi: float | None = None):
@@ -47,11 +56,16 @@ def initial_hinge_state(problem: Problem) -> tuple[float, float]:
 @register_engine
 @dataclass(frozen=True)
 class Torque(Engine):
-    """solve_ivp on (phi, phi', v1, psi, x, y) under a hinge torque control."""
+    """A scipy solver on (phi, phi', v1, psi, x, y) under a hinge torque control.
+
+    Options: ``method``, ``rtol``, ``atol`` as the ode engine's; ``max_steps`` the step
+    budget (:mod:`.driver`, default :data:`~.driver.DEFAULT_MAX_STEPS`).
+    """
 
     method: str = "DOP853"
     rtol: float = 1e-10
     atol: float = 1e-12
+    max_steps: int = DEFAULT_MAX_STEPS
 
     name: ClassVar[str] = "torque"
     summary: ClassVar[str] = "hinge driven by a torque or a servo (phi is a coordinate)"
@@ -59,6 +73,7 @@ class Torque(Engine):
 
     def __post_init__(self) -> None:
         check_solver_options(self)
+        object.__setattr__(self, "max_steps", check_budget("max_steps", self.max_steps))
 
     def check(self, problem: Problem) -> None:
         if not is_torque_control(problem.control):
@@ -87,42 +102,54 @@ class Torque(Engine):
             return [dphi, float(ddphi), float(dv1), float(omega),
                     v1 * cpsi - v2 * spsi, v1 * spsi + v2 * cpsi]  # fmt: skip
 
-        def singular(t, y):
-            return float(kinematics.S1(y[0], p.c1, p.c2) * hinge.inertia(y[0]))
+        def singular(y):
+            return kinematics.S1(y[0], p.c1, p.c2) * hinge.inertia(y[0])
 
-        singular.terminal = True
         if not (kinematics.S1(phi0, p.c1, p.c2) != 0 and hinge.inertia(phi0) > 0):
             raise InvalidParameterError(
                 f"phi_0 = {phi0:g} is singular: S1 = {float(kinematics.S1(phi0, p.c1, p.c2)):.3g},"
                 f" hinge inertia m = {float(hinge.inertia(phi0)):.3g} (must be > 0)"
             )
         y0 = [phi0, dphi0, state.v1, state.psi, state.x, state.y]
+        t_end = float(times[-1])
+        periods = t_end / float(control.period)
+        budget = StepBudget(
+            self.max_steps, t_end, estimate_steps(periods, self.method, self.rtol),
+            samples=times.size, what=f"steps of {self.method}",
+            why=f"{periods:.3g} periods of the control",
+        )  # fmt: skip
+        out = np.empty((6, times.size))
+        k = int(np.searchsorted(times, 0.0, side="right"))
+        out[:, :k] = np.asarray(y0, dtype=float)[:, None]
         with np.errstate(over="ignore", invalid="ignore"):
-            solution = solve_ivp(
-                rhs, (0.0, float(times[-1])), y0, method=self.method, t_eval=times,
-                rtol=self.rtol, atol=self.atol, events=singular,
-            )  # fmt: skip
-        if solution.status == 1:
-            t_hit = float(solution.t_events[0][0])
-            raise IntegrationError(
-                f"the hinge reached a singular angle at t = {t_hit:.6g} (S1 = c1 cos phi + c2 "
-                "= 0 or hinge inertia m(phi) = 0): the knife-edge model breaks down there"
-            )
-        if not solution.success:
-            reached = float(solution.t[-1]) if solution.t.size else 0.0
-            raise IntegrationError(f"integration failed at t = {reached:.6g}: {solution.message}")
-        if not np.all(np.isfinite(solution.y)):
+            solver = _SOLVERS[self.method](rhs, 0.0, y0, t_end, rtol=self.rtol, atol=self.atol)
+            before = float(singular(y0))
+            for t_old, t, dense in budget.steps_of(solver):
+                after = float(singular(solver.y))
+                if before * after <= 0:
+                    t_hit = brentq(lambda s, f=dense: float(singular(f(s))), t_old, t)
+                    raise IntegrationError(
+                        f"the hinge reached a singular angle at t = {t_hit:.6g} (S1 = c1 cos "
+                        "phi + c2 = 0 or hinge inertia m(phi) = 0): the knife-edge model "
+                        "breaks down there"
+                    )
+                before = after
+                k = sample_dense(out, times, k, t, dense)
+            out[:, k:] = solver.y[:, None]
+            budget.absorb(solver)
+        if not np.all(np.isfinite(out)):
             raise IntegrationError("integration produced non-finite values (overflow)")
-        t = solution.t
-        phi, dphi, v1, psi, x, y = solution.y
+        t = times
+        phi, dphi, v1, psi, x, y = out
         _, ddphi, _ = driven_rates(model, control, t, phi, dphi, v1)
         lambda1, lambda2 = model.multipliers(phi, dphi, ddphi, v1)
         omega = kinematics.omega(phi, dphi, v1, p.c1, p.c2)
+        stats = {"engine": self.name, "method": self.method, "rtol": self.rtol,
+                 "atol": self.atol, "nfev": budget.nfev, **budget.stats()}
         return Trajectory(
             t=t, phi=phi, dphi=dphi, v1=v1, v2=kinematics.v2(omega, p.c1), omega=omega,
             psi=psi, x=x, y=y, lambda1=lambda1, lambda2=lambda2,
             extra=driven_energy_columns(model, control, t, phi, dphi, v1),
-            params=p, control=control, engine=self.name, method=self.method,
-            rtol=self.rtol, atol=self.atol, nfev=int(solution.nfev),
+            params=p, control=control, stats=stats,
             info={"hinge": "torque-driven (phi is a coordinate)"},
         )  # fmt: skip
