@@ -15,8 +15,9 @@ work budget and :meth:`StepBudget.steps` their common loop:
   mode switch of the skidding engine) one more, and every :data:`SAMPLES_PER_UNIT` output
   samples one more (the cost of the dense output, the columns and the energy integrals
   there); the run stops when the count reaches ``max_steps``, and after
-  :data:`PROJECT_AFTER` steps also when the rate so far projects more than ``PROJECTION_FACTOR * max_steps`` units over
-  [0, t_end] (steps so small that the run would not end).
+  :data:`PROJECT_AFTER` steps also when the rate so far projects more than
+  ``PROJECTION_FACTOR * max_steps`` units over [0, t_end] (steps so small that the run would
+  not end).
 
 Both refusals are :class:`~rollerracer.errors.BudgetError` with ``option="max_steps"``, the
 keyword that raises the budget.  :meth:`StepBudget.stats` gives what a Trajectory's ``stats``
@@ -44,7 +45,8 @@ __all__ = [
     "EXPLICIT",
 ]
 
-#: default step budget (fig5 over t = 4000 with the ode engine takes about 44,000 steps)
+#: default step budget (fig5 with the ode engine: about 11,000 steps over t = 1500, 58,000
+#: over t = 4000, which is refused)
 DEFAULT_MAX_STEPS = 50_000
 #: units of work after which the rate of progress is projected over [0, t_end]
 PROJECT_AFTER = 500
@@ -65,21 +67,26 @@ _STABILITY = 7.0
 #: fig3, fig9 and fig10c at rtol 1e-6 and 1e-9 (DOP853: 20 to 38; RK45: 86 to 143; RK23:
 #: 3300 to 4800; Radau: 470 to 610; BDF: 360 to 490; LSODA: 150 to 360), so the estimate is
 #: about a lower bound there and within a factor 3 of the steps taken.
-_ACCURACY = {"DOP853": (8, 18.0), "RK45": (5, 80.0), "RK23": (3, 3000.0),
+_ACCURACY = {"DOP853": (8, 12.0), "RK45": (5, 80.0), "RK23": (3, 3000.0),
              "Radau": (4, 450.0), "BDF": (5, 300.0), "LSODA": (5, 150.0)}
 
 
 def estimate_steps(periods: float, method: str, rtol: float, *, varying: bool = True,
-                   stiffness: float = 0.0) -> float:
+                   stiffness: float = 0.0, frequency: float = 1.0) -> float:
     """The steps a run over ``periods`` periods of its control is expected to take.
 
-    ``stiffness`` is int |A - C| dt over one period (explicit methods are stable only for
-    h |A - C| <= 7); a constant control (``varying=False``) needs no resolution of it.
+    ``frequency`` is the mean over the run of the fastest rate of the motion in units of the
+    control's angular frequency (1: the motion is as fast as the control; the heading of a
+    fast racer turns faster); the accuracy needs steps in proportion to it.  ``stiffness`` is
+    the integral over one period of the largest decay rate (int |A - C| dt of (2.6)): explicit
+    methods are stable only for h |rate| <= 7.  A constant control (``varying=False``) needs
+    no resolution of it.
     """
     order, per_period = _ACCURACY[method]
     steps = 1.0
     if varying:
-        steps = max(steps, periods * per_period * (rtol / 1e-10) ** (-1.0 / order))
+        steps = max(steps, periods * per_period * max(1.0, frequency)
+                    * (rtol / 1e-10) ** (-1.0 / order))
     if method in EXPLICIT:
         steps = max(steps, stiffness * periods / _STABILITY)
     return steps

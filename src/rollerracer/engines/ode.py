@@ -168,30 +168,68 @@ def check_budget(name: str, value) -> int:
     return int(value)
 
 
-def _rates(problem: Problem) -> tuple[float, float]:
-    """(varying, int_0^T |A - C| dt): whether phi varies, and the stiffness over a period."""
+def _rates(problem: Problem, t_end: float | None = None) -> tuple[bool, float, float]:
+    """(varying, int_0^T |A - C| dt, frequency): whether phi varies, the stiffness over a
+    period, and the mean over [0, t_end] of (Omega + |omega|) / Omega, the rate at which the
+    heading turns against the control's (1 without t_end).
+
+    (2.6) is linear: over a period v1(s) = e^R(s) (u + J(s)) with R = int (A - C),
+    J = int e^-R (D - B), so the period starts follow u_{n+1} = a u_n + b with a = e^R(T),
+    b = a J(T), and omega = g v1 + h is known in each period from u_n (trapezoidal rule on
+    1025 points; evaluated at a few dozen periods and averaged over n).
+    """
     control, model = problem.control, problem.model
     T = float(control.period)
     s = np.linspace(0.0, T, 1025)
     with np.errstate(all="ignore"):
-        dphi = np.asarray(control.dphi(s), dtype=float)
-        c = model.coefficients(control.phi(s), dphi, control.ddphi(s))
-        a = np.abs(np.asarray(c.A - c.C, dtype=float))
-    stiffness = float(np.mean(a)) * T if np.all(np.isfinite(a)) else math.inf
-    return bool(np.any(dphi != 0.0)), stiffness
+        phi, dphi, ddphi = control.phi(s), control.dphi(s), control.ddphi(s)
+        dphi = np.asarray(dphi, dtype=float) + 0 * s
+        c = model.coefficients(phi, dphi, ddphi)
+        r = np.asarray(c.A - c.C, dtype=float) + 0 * s
+        q = np.asarray(c.D - c.B, dtype=float) + 0 * s
+        stiffness = float(np.mean(np.abs(r))) * T if np.all(np.isfinite(r)) else math.inf
+        varying = bool(np.any(dphi != 0.0))
+        if t_end is None or not math.isfinite(stiffness):
+            return varying, stiffness, 1.0
+        R = _cumulative(r, s)
+        J = _cumulative(np.exp(-R) * q, s)
+        a, b = math.exp(R[-1]), math.exp(R[-1]) * J[-1]
+        periods = max(1, int(t_end / T))
+        n = np.unique(np.concatenate([np.linspace(0, periods - 1, 17),
+                                      np.geomspace(1, periods, 17) - 1]).round())
+        if a == 1.0:
+            u = problem.state.v1 + n * b
+        else:
+            fixed = b / (1.0 - a)
+            u = fixed + (problem.state.v1 - fixed) * a**n
+        g, h = kinematics.omega_rates(phi, dphi, model.params.c1, model.params.c2)
+        omega = g * np.exp(R) * (u[:, None] + J) + h
+        rate = np.mean(np.abs(omega), axis=1) * T / (2.0 * math.pi) + 1.0
+        weights = np.diff(n, prepend=n[0]) + np.diff(n, append=n[-1]) + 1.0
+        frequency = float(np.sum(rate * weights) / np.sum(weights))
+    return varying, stiffness, frequency if math.isfinite(frequency) else 1.0
+
+
+def _cumulative(values: np.ndarray, s: np.ndarray) -> np.ndarray:
+    """int_0^s values (trapezoidal rule), from 0."""
+    steps = 0.5 * (values[1:] + values[:-1]) * np.diff(s)
+    return np.concatenate([[0.0], np.cumsum(steps)])
 
 
 def minimum_steps(problem: Problem, t_end: float, method: str, rtol: float = 1e-10) -> float:
     """The estimated steps of a run over [0, t_end] (:func:`.driver.estimate_steps`)."""
-    varying, stiffness = _rates(problem)
+    varying, stiffness, frequency = _rates(problem, t_end)
     periods = t_end / float(problem.control.period)
-    return estimate_steps(periods, method, rtol, varying=varying, stiffness=stiffness)
+    return estimate_steps(periods, method, rtol, varying=varying, stiffness=stiffness,
+                          frequency=frequency)
 
 
 def _why(problem: Problem, t_end: float, method: str) -> str:
-    varying, stiffness = _rates(problem)
+    varying, stiffness, frequency = _rates(problem, t_end)
     periods = t_end / float(problem.control.period)
     text = f"{periods:.3g} periods of the control"
+    if frequency > 1.5:
+        text += f", the heading turning {frequency:.3g} times as fast as the control"
     if method in EXPLICIT:
         text += f", int |A - C| dt = {stiffness * periods:.3g} (stiff)"
     return text

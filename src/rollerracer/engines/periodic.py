@@ -157,7 +157,8 @@ class Periodic(Engine):
         pm = period_map(model, control) if pmap is None else pmap
         tol = quadrature_tolerance(self.rtol)
         n_last = int(pm.split_time(times[-1:])[0][0])
-        split = SpeedSplit(pm, tol, _speed_range(pm, state.v1, n_last))
+        with np.errstate(all="ignore"):  # a speed beyond floating point: refused below
+            split = SpeedSplit(pm, tol, _speed_range(pm, state.v1, n_last))
         estimate = check_periodic_budget(float(times[-1]) / pm.period, self.max_periods, pm,
                                          state.v1, tol, self.max_work, split=split,
                                          samples=times.size)
@@ -206,9 +207,9 @@ def check_periodic_budget(periods: float, max_periods: int, pm: PeriodMap | None
         finite = bool(np.all(np.isfinite(u)))
         panels = (np.asarray(pm.panel_count(np.abs(u), tol), dtype=float) if finite
                   else np.array([np.inf]))  # fmt: skip
+        rule = (np.asarray(split.uses_rule(u), bool) if split is not None and finite
+                else np.zeros(n.size, bool))  # fmt: skip
     nodes = panels * PANEL_NODES if finite and np.all(panels > 0) else np.full(n.size, np.inf)
-    rule = (np.asarray(split.uses_rule(u), bool) if split is not None and finite
-            else np.zeros(n.size, bool))  # fmt: skip
     cost = np.where(rule, split.period_evaluations if split is not None else 0, nodes)
     composite = np.where(rule, 0.0, nodes)
     top = float(np.max(np.abs(u))) if finite else np.inf

@@ -113,10 +113,14 @@ class Torque(Engine):
         y0 = [phi0, dphi0, state.v1, state.psi, state.x, state.y]
         t_end = float(times[-1])
         periods = t_end / float(control.period)
+        frequency, stiffness = _hinge_rates(model, control, phi0, dphi0, state.v1)
         budget = StepBudget(
-            self.max_steps, t_end, estimate_steps(periods, self.method, self.rtol),
+            self.max_steps, t_end,
+            estimate_steps(periods, self.method, self.rtol, frequency=frequency,
+                           stiffness=stiffness),
             samples=times.size, what=f"steps of {self.method}",
-            why=f"{periods:.3g} periods of the control",
+            why=f"{periods:.3g} periods of the control"
+            + (f", the hinge {frequency:.3g} times as fast" if frequency > 1.5 else ""),
         )  # fmt: skip
         out = np.empty((6, times.size))
         k = int(np.searchsorted(times, 0.0, side="right"))
@@ -153,3 +157,34 @@ class Torque(Engine):
             params=p, control=control, stats=stats,
             info={"hinge": "torque-driven (phi is a coordinate)"},
         )  # fmt: skip
+
+
+def _hinge_rates(model, control, phi0: float, dphi0: float, v1: float) -> tuple[float, float]:
+    """(frequency, stiffness) of the hinge for the step estimate: the eigenvalues lambda of
+    the Jacobian of (phi', phi'') with respect to (phi, phi') at the initial state (a servo:
+    on its reference), at 16 times of the first period (a servo's gains make the hinge ring
+    or decay faster than the control): the mean max |lambda| in units of the control's
+    angular frequency (at least 1), and the mean max |Re lambda| times the period."""
+    T = float(control.period)
+    t = np.linspace(0.0, T, 16, endpoint=False)
+    eps = 1e-6
+    with np.errstate(all="ignore"):
+        if isinstance(control, Servo):  # a servo keeps the hinge near its reference
+            phi = np.asarray(control.reference.phi(t), float) + 0 * t
+            dphi = np.asarray(control.reference.dphi(t), float) + 0 * t
+        else:
+            phi, dphi = phi0 + 0 * t, dphi0 + 0 * t
+        speed = v1 + 0 * t
+        base = driven_rates(model, control, t, phi, dphi, speed)[1]
+        d_phi = (driven_rates(model, control, t, phi + eps, dphi, speed)[1] - base) / eps
+        d_dphi = (driven_rates(model, control, t, phi, dphi + eps, speed)[1] - base) / eps
+        jacobians = np.zeros((t.size, 2, 2))
+        jacobians[:, 0, 1] = 1.0
+        jacobians[:, 1, 0] = d_phi
+        jacobians[:, 1, 1] = d_dphi
+        if not np.all(np.isfinite(jacobians)):
+            return 1.0, 0.0
+        lam = np.linalg.eigvals(jacobians)
+    frequency = float(np.mean(np.max(np.abs(lam), axis=1))) * T / (2.0 * np.pi)
+    stiffness = float(np.mean(np.max(np.abs(lam.real), axis=1))) * T
+    return max(1.0, frequency), stiffness
