@@ -41,8 +41,8 @@ import numpy as np  # noqa: E402
 import rollerracer as rr  # noqa: E402
 from rollerracer.engines import oscillatory  # noqa: E402
 from rollerracer.engines import periodic as periodic_engine  # noqa: E402
+from rollerracer.engines.columns import kinematic_trajectory  # noqa: E402
 from rollerracer.model import Model, period_map  # noqa: E402
-from rollerracer.trajectory import Trajectory  # noqa: E402
 
 # the module (the package exports the function of the same name)
 PERIOD_MAP_MODULE = importlib.import_module("rollerracer.model.period_map")
@@ -145,9 +145,10 @@ def stage_table(t_end=4000.0):
     tol = periodic_engine.quadrature_tolerance(1e-10)
     (states, nfev), int_cpu, int_wall = timed(periodic_engine._states, pm, times, None, tol,
                                               **p.initial)
-    _, asm_cpu, asm_wall = timed(Trajectory.from_states, model, p.control, times, states,
-                                 engine="periodic", method=periodic_engine.METHOD, rtol=1e-10,
-                                 atol=1e-12, nfev=nfev)  # fmt: skip
+    stats = {"engine": "periodic", "method": periodic_engine.METHOD, "rtol": 1e-10,
+             "atol": 1e-12, "nfev": nfev}
+    _, asm_cpu, asm_wall = timed(kinematic_trajectory, model, p.control, times, states,
+                                 stats=stats)  # fmt: skip
     return "\n".join([
         "| stage (fig5, t_end = 4000, 2001 samples) | CPU s | wall s |",
         "|---|---|---|",

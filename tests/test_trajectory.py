@@ -14,6 +14,7 @@ from rollerracer.trajectory import (
     COLUMNS,
     REQUIRED_COLUMNS,
     WHEEL_COLUMNS,
+    Event,
     Trajectory,
     csv_metadata,
     load_csv,
@@ -184,3 +185,74 @@ def test_old_csv_without_metadata_still_loads(tmp_path):
 
 def test_every_registered_column_has_units():
     assert all(column.units for column in COLUMNS.values())
+
+
+# --- events and stats ----------------------------------------------------------------------
+
+EVENTS = (
+    Event(2.5, "skid_stop", {"pair": 1, "mode": [False, False]}),
+    Event(1.0, "skid_start", {"pair": 1, "mode": [True, False]}),
+)
+
+
+def test_events_are_sorted_and_frozen():
+    traj = make(events=EVENTS)
+    assert [e.t for e in traj.events] == [1.0, 2.5]
+    assert traj.events_of("skid_stop") == (EVENTS[0],)
+    with pytest.raises(TypeError):
+        traj.events[0].detail["pair"] = 2  # read-only mapping
+
+
+def test_an_unknown_event_kind_is_refused_quoting_it():
+    with pytest.raises(InvalidParameterError, match="got 'skid'"):
+        Event(0.0, "skid")
+    with pytest.raises(InvalidParameterError, match="events must be Event objects"):
+        make(events=[(0.0, "turn")])
+
+
+def test_stats_hold_the_engine_and_the_attributes_read_them():
+    traj = make(stats={"steps": 10, "budget": {"max_steps": 50}})
+    assert (traj.engine, traj.method, traj.rtol, traj.atol, traj.nfev) == (
+        "ode", "DOP853", 1e-10, 1e-12, 123)
+    assert traj.stats["steps"] == 10 and traj.stats["engine"] == "ode"
+    with pytest.raises(TypeError):
+        traj.stats["steps"] = 11
+    # the keywords may come inside stats alone
+    bare = make(engine=None, method=None, stats={"engine": "x", "method": "y"}, nfev=None)
+    assert bare.engine == "x" and bare.nfev == 0
+    with pytest.raises(InvalidParameterError, match="needs its engine"):
+        make(engine=None)
+
+
+def test_replace_keeps_events_and_stats_and_changes_an_attribute():
+    traj = make(events=EVENTS, stats={"steps": 10})
+    other = traj.replace(nfev=5)
+    assert other.nfev == 5 and other.stats["steps"] == 10 and other.events == traj.events
+
+
+def test_events_and_stats_go_into_netcdf_and_csv_as_json(tmp_path):
+    import xarray as xr
+
+    traj = make(events=EVENTS, stats={"steps": 10, "budget": {"max_steps": 50}})
+    with xr.open_dataset(traj.to_netcdf(tmp_path / "t.nc"), engine="scipy") as ds:
+        events = json.loads(ds.attrs["events"])
+        stats = json.loads(ds.attrs["stats"])
+    assert tuple(Event.from_dict(e) for e in events) == traj.events
+    assert stats["budget"] == {"max_steps": 50} and stats["steps"] == 10
+    meta = csv_metadata(traj.to_csv(tmp_path / "t.csv"))
+    assert tuple(Event.from_dict(e) for e in json.loads(meta["events"])) == traj.events
+    assert json.loads(meta["stats"])["engine"] == "ode"
+
+
+def test_trajectory_holds_no_physics():
+    """The kinematic columns are built by the engines (engines/columns.py); trajectory.py
+    imports no model and has no from_states."""
+    import ast
+    import inspect
+
+    import rollerracer.trajectory as module
+
+    tree = ast.parse(inspect.getsource(module))
+    imported = [node.module or "" for node in ast.walk(tree) if isinstance(node, ast.ImportFrom)]
+    assert not any(name.startswith("model") or ".model" in name for name in imported)
+    assert not hasattr(Trajectory, "from_states")

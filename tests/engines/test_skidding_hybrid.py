@@ -151,3 +151,25 @@ def test_no_chattering_over_ten_thousand_periods():
     per_period = np.histogram([s.t for s in run.switches], bins=periods, range=(0, t_end))[0]
     print(f"mode switches per period: max {per_period.max()}, mean {per_period.mean():.2f}")
     assert per_period.max() <= 12
+
+
+def test_the_switches_come_back_as_events_of_the_trajectory():
+    """simulate(engine="skidding") reports every switch of the hybrid loop as an event; the
+    mode intervals rebuilt from the events alone (analysis.skidding.segments) are the loop's
+    own record of them, and the slip onset is the one analysis.slip finds independently."""
+    from rollerracer.analysis.skidding import segments
+
+    times = np.linspace(0.0, 3.0, 31)
+    run = hybrid_run(TOY, GAIT, _limits(0.05), times, v1_0=1.0)
+    floor = Coulomb(0.05, normal_loads=LOADS)
+    traj = simulate(TOY, GAIT, 3.0, engine="skidding", friction=floor, v1_0=1.0, samples=31)
+    kinds = {"slip": "skid_start", "stick": "skid_stop", "reverse": "skid_reverse"}
+    switches = [e for e in traj.events_of(*kinds.values()) if not e.detail.get("initial")]
+    assert [(e.t, e.kind, e.detail["pair"]) for e in switches] == [
+        (s.t, kinds[s.kind], s.pair) for s in run.switches]
+    assert segments(traj) == [tuple(s) for s in run.segments]
+    assert traj.stats["switches"] == len(run.switches) and traj.stats["steps"] > 0
+    # pair 2 slips from the start here (the loop's initial mode): the onset is at t = 0
+    assert run.initial_mode == (False, True)
+    onset = traj.events_of("slip_onset")
+    assert [(e.t, e.detail["pair"]) for e in onset] == [(0.0, 2)]

@@ -185,7 +185,8 @@ def continued_run(
                    t_eval=[0.0, t_end])
     skid = _skidding_run(physical, control, friction, t_end, **initial)
     ideal = _skidding_run(physical, control, _NEVER_SLIPS, t_end, **initial)
-    onset = skid.events_of("slip_onset")
+    # the first stick -> slip switch (a pair slipping from t = 0 has no switch)
+    onset = [e for e in skid.events_of("skid_start") if not e.detail.get("initial")]
     slip1, slip2, either = slip_time(skid)
     per_period = switches_per_period(skid, control.period)
     switches = int(switch_times(skid).size)
