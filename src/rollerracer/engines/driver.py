@@ -37,6 +37,7 @@ from ..errors import BudgetError, IntegrationError
 __all__ = [
     "StepBudget",
     "estimate_steps",
+    "stability_steps",
     "sample_dense",
     "DEFAULT_MAX_STEPS",
     "PROJECT_AFTER",
@@ -88,8 +89,14 @@ def estimate_steps(periods: float, method: str, rtol: float, *, varying: bool = 
         steps = max(steps, periods * per_period * max(1.0, frequency)
                     * (rtol / 1e-10) ** (-1.0 / order))
     if method in EXPLICIT:
-        steps = max(steps, stiffness * periods / _STABILITY)
+        steps = max(steps, stability_steps(periods, stiffness))
     return steps
+
+
+def stability_steps(periods: float, stiffness: float) -> float:
+    """The steps an explicit method needs to stay stable: h |rate| <= 7 (DOP853's limit;
+    RK45 and RK23 need more) over ``periods`` periods of ``stiffness`` each."""
+    return stiffness * periods / _STABILITY
 
 
 def sample_dense(out: np.ndarray, times: np.ndarray, k: int, t: float, dense) -> int:
@@ -110,7 +117,7 @@ class StepBudget:
         samples: the output samples it evaluates.
         what: how the message names the work ("steps of DOP853").
         why: what the estimate comes from, for the message of a refusal before the run.
-        hint: what else the user may do, for that message.
+        hint: what else the user may do, for that message ("use an implicit method").
     """
 
     option = "max_steps"
@@ -131,10 +138,13 @@ class StepBudget:
         if not needed <= self.max_steps:
             detail = f" ({why})" if why else ""
             cost = f" and {self.samples} output samples" if output >= 0.1 * needed else ""
+            remedies = ["raise max_steps", "shorten t_end"]
+            remedies += ["ask for fewer samples"] if cost else []
+            remedies += [hint] if hint else []
             raise BudgetError(
                 f"the run needs about {self.estimate:.3g} {what}{cost} over [0, "
-                f"{self.t_end:g}]{detail}, more than max_steps={self.max_steps}: raise "
-                f"max_steps, shorten t_end{', fewer samples' if cost else ''}{hint}",
+                f"{self.t_end:g}]{detail}, more than max_steps={self.max_steps}: "
+                f"{', '.join(remedies[:-1])} or {remedies[-1]}",
                 self.option,
             )
 

@@ -31,7 +31,14 @@ from ..model import kinematics
 from ..trajectory import Trajectory
 from .base import Engine, Problem, register_engine
 from .columns import kinematic_trajectory
-from .driver import DEFAULT_MAX_STEPS, EXPLICIT, StepBudget, estimate_steps, sample_dense
+from .driver import (
+    DEFAULT_MAX_STEPS,
+    EXPLICIT,
+    StepBudget,
+    estimate_steps,
+    sample_dense,
+    stability_steps,
+)
 
 __all__ = ["ODE", "METHODS", "check_tolerances", "check_solver_options", "DEFAULT_MAX_STEPS",
            "minimum_steps"]
@@ -136,8 +143,8 @@ class ODE(Engine):
             self.max_steps, t_end, minimum_steps(problem, t_end, self.method, self.rtol),
             samples=times.size, what=f"steps of {self.method}",
             why=_why(problem, t_end, self.method),
-            hint=" or use an implicit method (Radau, BDF, LSODA)"
-            if self.method in EXPLICIT else "",
+            hint="use an implicit method (Radau, BDF, LSODA)"
+            if _stiff(problem, t_end, self.method, self.rtol) else "",
         )  # fmt: skip
         states = self._integrate(rhs, y0, times, budget)
         stats = {"engine": self.name, "method": self.method, "rtol": self.rtol,
@@ -230,6 +237,16 @@ def _why(problem: Problem, t_end: float, method: str) -> str:
     text = f"{periods:.3g} periods of the control"
     if frequency > 1.5:
         text += f", the heading turning {frequency:.3g} times as fast as the control"
-    if method in EXPLICIT:
+    if _stiff(problem, t_end, method):
         text += f", int |A - C| dt = {stiffness * periods:.3g} (stiff)"
     return text
+
+
+def _stiff(problem: Problem, t_end: float, method: str, rtol: float = 1e-10) -> bool:
+    """True when the stability limit of an explicit method sets the estimate of the steps."""
+    if method not in EXPLICIT:
+        return False
+    varying, stiffness, frequency = _rates(problem, t_end)
+    periods = t_end / float(problem.control.period)
+    accuracy = estimate_steps(periods, method, rtol, varying=varying, frequency=frequency)
+    return stability_steps(periods, stiffness) > accuracy
