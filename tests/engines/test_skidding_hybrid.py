@@ -146,7 +146,8 @@ def test_no_chattering_over_ten_thousand_periods():
     periods = 10_000
     t_end = periods * GAIT.period
     times = np.linspace(0.0, t_end, periods + 1)
-    run = hybrid_run(TOY, GAIT, _limits(0.3), times, rtol=1e-8, atol=1e-10)
+    # about 300,000 steps and switches: beyond the default step budget, raised here
+    run = hybrid_run(TOY, GAIT, _limits(0.3), times, rtol=1e-8, atol=1e-10, max_steps=10**7)
     assert run.t[-1] == t_end
     per_period = np.histogram([s.t for s in run.switches], bins=periods, range=(0, t_end))[0]
     print(f"mode switches per period: max {per_period.max()}, mean {per_period.mean():.2f}")
@@ -156,7 +157,7 @@ def test_no_chattering_over_ten_thousand_periods():
 def test_the_switches_come_back_as_events_of_the_trajectory():
     """simulate(engine="skidding") reports every switch of the hybrid loop as an event; the
     mode intervals rebuilt from the events alone (analysis.skidding.segments) are the loop's
-    own record of them, and the slip onset is the one analysis.slip finds independently."""
+    own record of them (SkidRun.segments), and the slip onset is the initial slip."""
     from rollerracer.analysis.skidding import segments
 
     times = np.linspace(0.0, 3.0, 31)
