@@ -19,7 +19,7 @@ from .controls import Decision, Feedback, Measurement, Schedule, Segment
 from .errors import BudgetError
 from .scenario import Scenario
 from .state import State
-from .trajectory import Trajectory
+from .trajectory import Event, Trajectory
 
 __all__ = ["run_feedback", "concatenate", "CUMULATIVE_COLUMNS"]
 
@@ -90,10 +90,12 @@ def run_feedback(scenario: Scenario, times: np.ndarray,
     keep = np.isin(joined.t, times)
     columns = {name: joined[name][keep] for name in joined.columns}
     info = {**joined.info, "decisions": len(decisions), "policy":
-            getattr(feedback.policy, "__name__", repr(feedback.policy))}  # fmt: skip
-    result = _rebuild(joined, columns, info)
-    return result.replace(info={**result.info, "unit_system": scenario.units,
-                                "provenance": scenario.label})  # fmt: skip
+            getattr(feedback.policy, "__name__", repr(feedback.policy)),
+            "unit_system": scenario.units, "provenance": scenario.label}  # fmt: skip
+    events = [*joined.events,
+              *(Event(d.t, "decision", d.as_event_detail()) for d in decisions)]
+    return Trajectory(params=joined.params, control=realised, info=info, events=events,
+                      stats=dict(joined.stats), **columns)
 
 
 def concatenate(pieces: list[Trajectory], control: Any) -> Trajectory:
@@ -109,15 +111,12 @@ def concatenate(pieces: list[Trajectory], control: Any) -> Trajectory:
                 values = values - piece[name][0] + columns[name][-1][-1]
             columns[name].append(values)
     joined = {n: np.concatenate(v) for n, v in columns.items()}
-    nfev = sum(p.nfev for p in pieces)
-    info = dict(first.info)
-    return Trajectory(params=first.params, control=control, engine=first.engine,
-                      method=first.method, rtol=first.rtol, atol=first.atol, nfev=nfev,
-                      info=info, **joined)  # fmt: skip
-
-
-def _rebuild(template: Trajectory, columns: dict[str, np.ndarray],
-             info: dict[str, Any]) -> Trajectory:
-    return Trajectory(params=template.params, control=template.control, engine=template.engine,
-                      method=template.method, rtol=template.rtol, atol=template.atol,
-                      nfev=template.nfev, info=info, **columns)  # fmt: skip
+    stats = dict(first.stats)
+    for key in ("nfev", "steps", "njev"):
+        values = [p.stats.get(key) for p in pieces]
+        if all(isinstance(v, int | float) for v in values):
+            stats[key] = sum(values)
+    stats["pieces"] = len(pieces)
+    events = [e for p in pieces for e in p.events]
+    return Trajectory(params=first.params, control=control, info=dict(first.info),
+                      stats=stats, events=events, **joined)  # fmt: skip

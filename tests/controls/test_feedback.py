@@ -28,6 +28,8 @@ def test_a_policy_that_keeps_the_gait_is_the_plain_run():
     run = rr.simulate(fb, engine="ode", rtol=1e-11, atol=1e-12)
     assert seen == pytest.approx([2 * np.pi * k for k in range(1, 10)])  # once a period
     assert run.info["decisions"] == 9
+    decisions = [e for e in run.events if e.kind == "decision"]
+    assert [e.t for e in decisions] == pytest.approx(seen) and decisions[0].detail["kept"]
     assert np.allclose(run.v1, plain.v1, atol=1e-8) and np.allclose(run.x, plain.x, atol=1e-7)
 
 
