@@ -8,7 +8,11 @@ a command, write its module and add its name to :data:`COMMANDS`.
 Every :class:`~rollerracer.errors.RollerRacerError` and every usage error becomes one line
 ``rollerracer: error: <message>`` on stderr and exit status 2, without a traceback (a
 :class:`~rollerracer.errors.BudgetError` also names the command's option that raises the
-budget, when the command has one); Ctrl-C exits with status 130.
+budget, when the command has one); Ctrl-C exits with status 130. A command that needs an
+optional extra (``sweep``, ``map``: studies; ``explore``: explorer; ``animate`` to MP4: video)
+and runs without it prints one such line naming the extra to install
+(:func:`~rollerracer.cli.common.require_extra` checks first; an import of an extra's module
+deeper in a command is caught here too).
 """
 
 from __future__ import annotations
@@ -101,6 +105,13 @@ def main(argv: Sequence[str] | None = None) -> int:
         return _error(str(exc) + budget_hint(exc.option, args))
     except (RollerRacerError, UsageError) as exc:
         return _error(str(exc))
+    except ImportError as exc:  # a module of an optional extra, imported deep in a command
+        from .common import extra_of, missing_extra_message
+
+        extra = extra_of(exc)
+        if extra is None or args is None:
+            raise
+        return _error(f"{missing_extra_message(args.command, extra)} ({exc})")
     except KeyboardInterrupt:
         print(f"{PROG}: interrupted", file=sys.stderr)
         return 130

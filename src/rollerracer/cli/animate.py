@@ -5,7 +5,13 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from .common import add_problem_options, positive_float, positive_int, resolve_problem
+from .common import (
+    add_problem_options,
+    positive_float,
+    positive_int,
+    require_extra,
+    resolve_problem,
+)
 
 HELP = "write a top-down animation of the racer (GIF, or MP4 with the 'video' extra)"
 
@@ -56,6 +62,8 @@ def run(args: argparse.Namespace) -> int:
     from ..simulation import simulate
 
     problem = resolve_problem(args)
+    if args.out.suffix.lower() == ".mp4":
+        require_extra("animate", "video", "to write MP4 (a .gif needs none)")
     _check_output(args.out)  # unknown type, unwritable folder, missing ffmpeg: fail first
     frames = max(2, round(args.fps * args.duration))
     traj = simulate(problem.params, problem.control, problem.t_end, **problem.initial,

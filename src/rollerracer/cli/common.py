@@ -20,6 +20,10 @@ __all__ = [
     "add_budget_options",
     "budget_options",
     "budget_hint",
+    "EXTRAS",
+    "require_extra",
+    "extra_of",
+    "missing_extra_message",
 ]
 
 
@@ -195,3 +199,43 @@ def budget_hint(option: str, args: argparse.Namespace | None) -> str:
     if args is None or not hasattr(args, option):
         return ""
     return f" (on the command line: --{option.replace('_', '-')} N)"
+
+
+# --- optional extras ---------------------------------------------------------------------
+
+#: the optional extras of pyproject.toml and the top-level modules each provides
+EXTRAS: dict[str, tuple[str, ...]] = {
+    "studies": ("dask", "distributed", "zarr"),
+    "explorer": ("panel", "bokeh"),
+    "video": ("imageio_ffmpeg",),
+}
+
+
+def missing_extra_message(command: str, extra: str, reason: str = "") -> str:
+    """The one-line error of a command run without the ``extra`` it needs."""
+    what = f" {reason}" if reason else ""
+    return (f"the '{command}' command needs the '{extra}' extra{what}: "
+            f"pip install 'rollerracer[{extra}]'")  # fmt: skip
+
+
+def extra_of(exc: ImportError) -> str | None:
+    """The extra whose module failed to import in ``exc`` (None for any other module)."""
+    top = (exc.name or "").split(".")[0]
+    return next((extra for extra, modules in EXTRAS.items() if top in modules), None)
+
+
+def require_extra(command: str, extra: str, reason: str = "") -> None:
+    """Import the modules of ``extra`` now, before any work, so that a missing one is one line.
+
+    Raises:
+        UsageError: a module of the extra cannot be imported (the message names the extra).
+    """
+    import importlib
+
+    from . import UsageError
+
+    for module in EXTRAS[extra]:
+        try:
+            importlib.import_module(module)
+        except ImportError as exc:
+            raise UsageError(f"{missing_extra_message(command, extra, reason)} ({exc})") from None

@@ -6,8 +6,7 @@ import argparse
 
 from ..engines import engine_names
 from ..presets import preset_names
-from . import UsageError
-from .common import positive_int
+from .common import positive_int, require_extra
 
 HELP = "serve the interactive explorer (sliders, plots, downloads) on 127.0.0.1"
 
@@ -45,13 +44,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 def run(args: argparse.Namespace) -> int:
     """Serve until Ctrl-C, after printing the URL."""
-    try:
-        from ..explorer import serve
-    except ImportError as exc:
-        raise UsageError(
-            f"the explorer needs Panel and Bokeh ({exc}); install them with "
-            "pip install 'rollerracer[explorer]'"
-        ) from None
+    require_extra("explore", "explorer")
+    from ..explorer import serve
+
     serve(args.preset, args.port, args.engine, open_browser=not args.no_browser,
           announce=lambda line: print(line, flush=True))
     return 0

@@ -39,6 +39,9 @@ def run(args: argparse.Namespace) -> int:
     from ..errors import OutputError
     from ..io import atomic_path, check_writable, parse_set
     from ..studies import open_study
+    from .common import require_extra
+
+    require_extra("map", "studies")
 
     out = Path(args.out) if args.out else Path(
         f"{Path(args.store).with_suffix('')}_{args.quantity}.png")

@@ -5,7 +5,7 @@ from __future__ import annotations
 import argparse
 import sys
 
-from .common import positive_int
+from .common import positive_int, require_extra
 
 HELP = "run a parameter study (a TOML study file) on Dask into a Zarr store; resumable"
 
@@ -58,6 +58,7 @@ def run(args: argparse.Namespace) -> int:
             opts = ", ".join(f"{k}={o.default!r}" for k, o in group(g).options.items())
             print(f"options of {g}: {opts}")
         return 0
+    require_extra("sweep", "studies")
     study = load_study(args.study)
     if args.netcdf:
         from ..io import check_writable
