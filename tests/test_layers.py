@@ -9,6 +9,7 @@ table fails too: a new module must be placed in a layer.
 from __future__ import annotations
 
 import ast
+import functools
 from pathlib import Path
 
 PACKAGE = Path(__file__).resolve().parents[1] / "src" / "rollerracer"
@@ -114,8 +115,10 @@ def test_the_checker_sees_an_upward_import(tmp_path):
     assert _layer_of("plotting") > _layer_of("simulation")
 
 
-def _module_graph() -> dict[str, set[str]]:
-    """module -> the rollerracer modules it imports at run time (function-local ones too)."""
+@functools.cache  # parsed once per test process (each test only reads it)
+def _module_graph(runtime_only: bool = True) -> dict[str, set[str]]:
+    """module -> the rollerracer modules it imports (function-local ones too): at run time, or
+    with ``runtime_only=False`` also those under ``if TYPE_CHECKING:``."""
     modules = {}
     for path in PACKAGE.rglob("*.py"):
         name = ".".join(path.relative_to(PACKAGE.parent).with_suffix("").parts)
@@ -123,7 +126,7 @@ def _module_graph() -> dict[str, set[str]]:
     graph: dict[str, set[str]] = {}
     for name, path in modules.items():
         targets = set()
-        for _, module in _imports(path, runtime_only=True):
+        for _, module in _imports(path, runtime_only=runtime_only):
             while module and module not in modules:
                 module = module.rpartition(".")[0]
             if module and module not in (name, "rollerracer"):
@@ -173,6 +176,29 @@ def test_no_import_cycles_between_modules():
 
 def test_the_cycle_finder_finds_a_cycle():
     assert _cycles({"a": {"b"}, "b": {"c"}, "c": {"a"}, "d": {"a"}}) == [["a", "b", "c"]]
+
+
+def _mutual_imports(graph: dict[str, set[str]]) -> list[tuple[str, str]]:
+    """The pairs of modules that import each other."""
+    return sorted((a, b) for a, targets in graph.items() for b in targets
+                  if a < b and a in graph.get(b, ()))  # fmt: skip
+
+
+def test_no_two_modules_import_each_other_not_even_for_type_checking():
+    """An import under ``if TYPE_CHECKING:`` runs only in a type checker, but it still ties the
+    two modules together: the type belongs in the lower one (or behind a protocol there)."""
+    graph = _module_graph(runtime_only=False)
+    assert _mutual_imports(graph) == []
+    assert _cycles(graph) == []
+
+
+def test_the_graph_sees_type_checking_imports():
+    # the test above must be able to fail: a TYPE_CHECKING import is an edge of the full graph
+    # and none of the run-time one (symbolic.printing imports reduction only for annotations)
+    printing = "rollerracer.symbolic.printing"
+    assert "rollerracer.symbolic.reduction" in _module_graph(runtime_only=False)[printing]
+    assert "rollerracer.symbolic.reduction" not in _module_graph()[printing]
+    assert _mutual_imports({"a": {"b"}, "b": {"a", "c"}, "c": set()}) == [("a", "b")]
 
 
 #: where an import of the package's own modules may sit inside a function, and why

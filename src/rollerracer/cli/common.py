@@ -5,7 +5,7 @@ from __future__ import annotations
 import argparse
 import math
 
-from ..errors import InvalidParameterError
+from ..errors import InvalidParameterError, RollerRacerError
 from ..io import load_config, parse_set
 from ..presets import Preset, preset, preset_names, provenance
 
@@ -21,6 +21,7 @@ __all__ = [
     "budget_options",
     "budget_hint",
     "EXTRAS",
+    "MissingExtraError",
     "require_extra",
     "extra_of",
     "missing_extra_message",
@@ -211,6 +212,10 @@ EXTRAS: dict[str, tuple[str, ...]] = {
 }
 
 
+class MissingExtraError(RollerRacerError):
+    """A command needs an optional extra that is not installed (the message names it)."""
+
+
 def missing_extra_message(command: str, extra: str, reason: str = "") -> str:
     """The one-line error of a command run without the ``extra`` it needs."""
     what = f" {reason}" if reason else ""
@@ -228,14 +233,13 @@ def require_extra(command: str, extra: str, reason: str = "") -> None:
     """Import the modules of ``extra`` now, before any work, so that a missing one is one line.
 
     Raises:
-        UsageError: a module of the extra cannot be imported (the message names the extra).
+        MissingExtraError: a module of the extra cannot be imported (the message names it).
     """
     import importlib
-
-    from . import UsageError
 
     for module in EXTRAS[extra]:
         try:
             importlib.import_module(module)
         except ImportError as exc:
-            raise UsageError(f"{missing_extra_message(command, extra, reason)} ({exc})") from None
+            message = missing_extra_message(command, extra, reason)
+            raise MissingExtraError(f"{message} ({exc})") from None

@@ -10,19 +10,38 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
-from typing import TYPE_CHECKING
+from typing import Protocol
 
 import numpy as np
 
 from ..errors import InvalidParameterError
 from .panels import PanelRun, fragment_spans
 
-if TYPE_CHECKING:
-    from .readings import Reading
+__all__ = ["METRICS", "ReadingLike", "metric", "measure", "window_mask"]
 
-__all__ = ["METRICS", "metric", "measure", "window_mask"]
 
-Metric = Callable[["Reading", PanelRun], float]
+class ReadingLike(Protocol):
+    """What a metric reads of a :class:`~rollerracer.paper.readings.Reading`.
+
+    A protocol rather than the class: ``readings`` checks a reading's metric against
+    :data:`METRICS`, so it imports this module and this module must not import it back.
+    """
+
+    @property
+    def metric(self) -> str: ...
+    @property
+    def quantity(self) -> str: ...
+    @property
+    def text(self) -> str: ...
+    @property
+    def time(self) -> float | None: ...
+    @property
+    def window(self) -> tuple[float, float] | str | None: ...
+    @property
+    def index(self) -> int | None: ...
+
+
+Metric = Callable[[ReadingLike, PanelRun], float]
 #: the registered metrics, by name, with a one-line description each
 METRICS: dict[str, Metric] = {}
 
@@ -39,7 +58,7 @@ def metric(name: str) -> Callable[[Metric], Metric]:
     return register
 
 
-def measure(reading: Reading, run: PanelRun) -> float:
+def measure(reading: ReadingLike, run: PanelRun) -> float:
     """The library's value of ``reading`` on ``run``: the same metric at the same time or over
     the same window as the reading (NaN when the run does not have it)."""
     try:
@@ -49,7 +68,7 @@ def measure(reading: Reading, run: PanelRun) -> float:
     return float(func(reading, run))
 
 
-def window_mask(reading: Reading, run: PanelRun) -> np.ndarray:
+def window_mask(reading: ReadingLike, run: PanelRun) -> np.ndarray:
     """The samples of ``run`` inside the reading's window (all of them without a window)."""
     t = run.traj.t
     window = reading.window
@@ -66,7 +85,7 @@ def window_mask(reading: Reading, run: PanelRun) -> np.ndarray:
     return (t >= lo) & (t <= hi)
 
 
-def _column(reading: Reading, run: PanelRun) -> tuple[np.ndarray, np.ndarray]:
+def _column(reading: ReadingLike, run: PanelRun) -> tuple[np.ndarray, np.ndarray]:
     if reading.quantity == "P":
         raise InvalidParameterError(
             f"metric {reading.metric!r} does not apply to the position P ({reading.text!r})"
@@ -74,13 +93,13 @@ def _column(reading: Reading, run: PanelRun) -> tuple[np.ndarray, np.ndarray]:
     return np.asarray(run.traj.t), np.asarray(getattr(run.traj, reading.quantity))
 
 
-def _in_window(reading: Reading, run: PanelRun) -> tuple[np.ndarray, np.ndarray]:
+def _in_window(reading: ReadingLike, run: PanelRun) -> tuple[np.ndarray, np.ndarray]:
     t, q = _column(reading, run)
     mask = window_mask(reading, run)
     return t[mask], q[mask]
 
 
-def _around(reading: Reading, run: PanelRun, half: float) -> np.ndarray:
+def _around(reading: ReadingLike, run: PanelRun, half: float) -> np.ndarray:
     t, q = _column(reading, run)
     return q[(t >= reading.time - half) & (t <= reading.time + half)]
 
@@ -100,32 +119,32 @@ def _mean(t: np.ndarray, q: np.ndarray) -> float:
 
 
 @metric("value")
-def _value(reading: Reading, run: PanelRun) -> float:
+def _value(reading: ReadingLike, run: PanelRun) -> float:
     """The quantity at ``time`` (linear interpolation)."""
     t, q = _column(reading, run)
     return float(np.interp(reading.time, t, q))
 
 
 @metric("peak")
-def _peak(reading: Reading, run: PanelRun) -> float:
+def _peak(reading: ReadingLike, run: PanelRun) -> float:
     """The largest value within T/3 of ``time``."""
     return float(_around(reading, run, run.problem.control.period / 3).max())
 
 
 @metric("trough")
-def _trough(reading: Reading, run: PanelRun) -> float:
+def _trough(reading: ReadingLike, run: PanelRun) -> float:
     """The smallest value within T/3 of ``time``."""
     return float(_around(reading, run, run.problem.control.period / 3).min())
 
 
 @metric("amplitude")
-def _amplitude(reading: Reading, run: PanelRun) -> float:
+def _amplitude(reading: ReadingLike, run: PanelRun) -> float:
     """The largest |value| within half a period of ``time``."""
     return float(np.abs(_around(reading, run, run.problem.control.period / 2)).max())
 
 
 @metric("mean")
-def _period_mean(reading: Reading, run: PanelRun) -> float:
+def _period_mean(reading: ReadingLike, run: PanelRun) -> float:
     """The mean over one whole period around ``time``, the period clipped to the run."""
     t, q = _column(reading, run)
     T = run.problem.control.period
@@ -136,58 +155,58 @@ def _period_mean(reading: Reading, run: PanelRun) -> float:
 
 
 @metric("min")
-def _min(reading: Reading, run: PanelRun) -> float:
+def _min(reading: ReadingLike, run: PanelRun) -> float:
     """The smallest value over the window."""
     return float(_in_window(reading, run)[1].min())
 
 
 @metric("max")
-def _max(reading: Reading, run: PanelRun) -> float:
+def _max(reading: ReadingLike, run: PanelRun) -> float:
     """The largest value over the window."""
     return float(_in_window(reading, run)[1].max())
 
 
 @metric("abs_max")
-def _abs_max(reading: Reading, run: PanelRun) -> float:
+def _abs_max(reading: ReadingLike, run: PanelRun) -> float:
     """The largest |value| over the window."""
     return float(np.abs(_in_window(reading, run)[1]).max())
 
 
 @metric("mean_over")
-def _mean_over(reading: Reading, run: PanelRun) -> float:
+def _mean_over(reading: ReadingLike, run: PanelRun) -> float:
     """The time mean over the window."""
     return _mean(*_in_window(reading, run))
 
 
 @metric("local_maxima")
-def _count_maxima(reading: Reading, run: PanelRun) -> float:
+def _count_maxima(reading: ReadingLike, run: PanelRun) -> float:
     """The number of local maxima over the window."""
     return float(_local_maxima(_in_window(reading, run)[1]))
 
 
 @metric("ripples")
-def _ripples(reading: Reading, run: PanelRun) -> float:
+def _ripples(reading: ReadingLike, run: PanelRun) -> float:
     """The number of ripples over the window: local maxima of the slope."""
     tw, qw = _in_window(reading, run)
     return float(_local_maxima(np.gradient(qw, tw)))
 
 
 @metric("cycles")
-def _cycles(reading: Reading, run: PanelRun) -> float:
+def _cycles(reading: ReadingLike, run: PanelRun) -> float:
     """The number of upward crossings of the window's mean."""
     tw, qw = _in_window(reading, run)
     return float(len(_upward_crossings(tw, qw - _mean(tw, qw))))
 
 
 @metric("zero_spacing")
-def _zero_spacing(reading: Reading, run: PanelRun) -> float:
+def _zero_spacing(reading: ReadingLike, run: PanelRun) -> float:
     """The mean spacing of the upward zero crossings over the window."""
     zeros = _upward_crossings(*_in_window(reading, run))
     return float(np.mean(np.diff(zeros))) if len(zeros) > 1 else math.nan
 
 
 @metric("turn_x")
-def _turn_x(reading: Reading, run: PanelRun) -> float:
+def _turn_x(reading: ReadingLike, run: PanelRun) -> float:
     """x of the hinge at turn number ``index`` (1 = first); NaN with fewer turns."""
     k = (reading.index or 1) - 1
     if k >= len(run.turns):
@@ -195,7 +214,7 @@ def _turn_x(reading: Reading, run: PanelRun) -> float:
     return float(np.interp(run.turns[k], run.traj.t, run.traj.x))
 
 
-def _disc(reading: Reading, run: PanelRun) -> tuple[float, float, float]:
+def _disc(reading: ReadingLike, run: PanelRun) -> tuple[float, float, float]:
     if reading.quantity != "P":
         raise InvalidParameterError(
             f"metric {reading.metric!r} applies to the position P only ({reading.text!r})"
@@ -207,18 +226,18 @@ def _disc(reading: Reading, run: PanelRun) -> tuple[float, float, float]:
 
 
 @metric("centre_x")
-def _centre_x(reading: Reading, run: PanelRun) -> float:
+def _centre_x(reading: ReadingLike, run: PanelRun) -> float:
     """x of the centre of the path's bounding box over the window."""
     return _disc(reading, run)[0]
 
 
 @metric("centre_y")
-def _centre_y(reading: Reading, run: PanelRun) -> float:
+def _centre_y(reading: ReadingLike, run: PanelRun) -> float:
     """y of the centre of the path's bounding box over the window."""
     return _disc(reading, run)[1]
 
 
 @metric("radius")
-def _radius(reading: Reading, run: PanelRun) -> float:
+def _radius(reading: ReadingLike, run: PanelRun) -> float:
     """Radius of the smallest disc about the box centre that holds the path in the window."""
     return _disc(reading, run)[2]
