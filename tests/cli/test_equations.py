@@ -10,7 +10,7 @@ import sys
 
 import numpy as np
 import pytest
-from cli_helpers import run
+from cli_helpers import assert_one_line_error, run
 
 from rollerracer import ReducedParams
 from rollerracer.model import Model
@@ -24,6 +24,8 @@ from rollerracer.symbolic import printing
         ("latex", [r"\begin{align*}", r"\Lambda_2^{(0)}", r"\ddot\varphi", r"\end{align*}",
                    r"N_{1} &="]),
         ("python", ["dv1 = (A - C)*v1 - B + D", "lambda2 = Lambda2_2*v1**2"]),
+        ("sympy", ["from sympy import cos, sin, symbols", 'k1, k2 = symbols("k1 k2", '
+                   "nonnegative=True)", "dv1 = (A - C)*v1 - B + D"]),
     ],
 )
 def test_each_form_prints(capsys, form, markers):
@@ -80,7 +82,7 @@ def test_bad_form_is_a_one_line_error(capsys):
     assert code == 2 and out == ""
     lines = err.splitlines()
     assert len(lines) == 1 and lines[0].startswith("rollerracer: error: ")
-    assert "'pdf'" in lines[0] and "latex, python, text" in lines[0]
+    assert "'pdf'" in lines[0] and "latex, python, sympy, text" in lines[0]
 
 
 def test_cli_call_does_not_import_sympy():
@@ -121,19 +123,157 @@ def test_stored_forms_are_up_to_date():
 
 @pytest.mark.skipif(shutil.which("pdflatex") is None,
                     reason="no pdflatex (.ci/run installs Debian's texlive-latex-base)")
-def test_latex_form_compiles_and_every_line_fits_the_page(tmp_path):
-    """A real LaTeX run on an article page: no error, no overfull line."""
-    document = ("\\documentclass{article}\n\\usepackage{amsmath}\n\\allowdisplaybreaks\n"
-                "\\begin{document}\n" + printing.load_forms()["latex"] + "\\end{document}\n")
-    (tmp_path / "equations.tex").write_text(document, encoding="utf-8")
+def test_standalone_document_compiles_and_every_line_fits_the_page(capsys, tmp_path):
+    """A real LaTeX run of ``--standalone --out``: no error, no overfull line."""
+    code, out, err = run(capsys, "equations", "--standalone", "--out", tmp_path / "eq.tex")
+    assert code == 0 and err == "" and out == f"wrote {tmp_path / 'eq.tex'}\n"
+    document = (tmp_path / "eq.tex").read_text(encoding="utf-8")
+    assert document == printing.latex_document()
+    assert printing.load_forms()["latex"] in document
     result = subprocess.run(
-        ["pdflatex", "-interaction=nonstopmode", "-halt-on-error", "equations.tex"],
+        ["pdflatex", "-interaction=nonstopmode", "-halt-on-error", "eq.tex"],
         cwd=tmp_path, capture_output=True, text=True, timeout=300,
     )  # fmt: skip
-    log = (tmp_path / "equations.log").read_text(encoding="latin-1")
+    log = (tmp_path / "eq.log").read_text(encoding="latin-1")
     assert result.returncode == 0, log[-3000:]
     assert "Overfull \\hbox" not in log, re.findall(r"Overfull \\hbox.*", log)
-    assert (tmp_path / "equations.pdf").stat().st_size > 1000
+    assert (tmp_path / "eq.pdf").stat().st_size > 1000
+
+
+def test_standalone_is_a_whole_document(capsys):
+    code, out, err = run(capsys, "equations", "--standalone")
+    assert code == 0 and err == ""
+    assert out.startswith("\\documentclass{article}\n\\usepackage{amsmath}\n")
+    assert out.rstrip().endswith("\\end{document}")
+    assert out.count(r"\begin{align*}") == out.count(r"\end{align*}") == 1
+
+
+def test_standalone_needs_the_latex_form(capsys):
+    code, out, err = run(capsys, "equations", "--standalone", "--form", "text")
+    assert_one_line_error(code, err, "--standalone", "--form latex", "text")
+    assert out == ""
+
+
+@pytest.mark.parametrize("form", printing.FORMS)
+def test_out_writes_the_form_to_a_file(capsys, tmp_path, form):
+    target = tmp_path / f"equations.{form}"
+    code, out, err = run(capsys, "equations", "--form", form, "--out", target)
+    assert code == 0 and err == "" and out == f"wrote {target}\n"
+    assert target.read_text(encoding="utf-8") == printing.load_forms()[form]
+    assert [p.name for p in tmp_path.iterdir()] == [target.name]  # no temporary left behind
+
+
+def test_out_into_a_missing_folder_is_a_one_line_error(capsys, tmp_path):
+    code, _, err = run(capsys, "equations", "--out", tmp_path / "no" / "eq.tex")
+    assert_one_line_error(code, err, "does not exist")
+
+
+#: the longest line of each printed form (LaTeX by the page-width layout, the others by the
+#: wrapping of the code forms); no form has a line over printing.MAX_LINE_CHARS = 200
+LINE_LIMITS = {"latex": printing.MAX_LINE_CHARS, "python": printing.CODE_LINE_CHARS,
+               "sympy": printing.CODE_LINE_CHARS, "text": printing.CODE_LINE_CHARS}
+
+
+@pytest.mark.parametrize("form", printing.FORMS)
+def test_no_printed_line_is_too_long(form):
+    assert set(LINE_LIMITS) == set(printing.FORMS) and printing.MAX_LINE_CHARS == 200
+    lines = printing.load_forms()[form].splitlines()
+    longest = max(lines, key=len)
+    assert len(longest) <= LINE_LIMITS[form] <= printing.MAX_LINE_CHARS, longest
+    if form == "latex":
+        assert max(len(line) for line in printing.latex_document().splitlines()) <= 200
+
+
+def test_wrap_sum_breaks_outer_sums_first_and_keeps_the_text():
+    text = "a*(b + c + d) + e*(f - g) - h"
+    lines = printing.wrap_sum(text, 0, 2, width=14)
+    assert lines == ["a*(b + c + d)", "  + e*(f - g)", "  - h"]
+    assert " ".join(line.strip() for line in lines) == text
+    # no sum outside parentheses: broken inside them
+    inner = printing.wrap_sum("x*(aaaa + bbbb + cccc)", 0, 2, width=12)
+    assert inner == ["x*(aaaa", "  + bbbb", "  + cccc)"]
+    # a piece still too long is broken inside, one step (4) further in
+    nested = printing.wrap_sum("aa + b*(cccc + dddd)", 0, 2, width=12)
+    assert nested == ["aa", "  + b*(cccc", "      + dddd)"]
+    assert printing.wrap_sum("short", 0, 2, width=10) == ["short"]
+
+
+def _sympy_namespace() -> dict:
+    namespace: dict = {}
+    exec(printing.load_forms()["sympy"], namespace)  # noqa: S102 - our own committed data
+    return namespace
+
+
+def test_sympy_form_read_back_by_parse_expr_and_by_python_agree():
+    """Two readings of the sympy form: parse_expr (sympy_expressions) and running it."""
+    expressions = printing.sympy_expressions()
+    namespace = _sympy_namespace()
+    assert set(expressions) == {"S1", "G", "A", "B", "C", "D", "dv1", "lambda1", "lambda2"} | {
+        f"Lambda{i}_{p}" for i in (1, 2) for p in (2, 1, 0)}
+    for name, expression in expressions.items():
+        assert namespace[name] == expression, name  # structurally equal, same symbols
+
+
+def test_sympy_expressions_are_in_the_packages_symbols():
+    from rollerracer.symbolic import symbols
+
+    allowed = {symbols.phi, symbols.dphi, symbols.ddphi, symbols.v1, *symbols.REDUCED}
+    expressions = printing.sympy_expressions()
+    for name, expression in expressions.items():
+        assert expression.free_symbols <= allowed, (name, expression.free_symbols - allowed)
+    assert symbols.k1 in expressions["C"].free_symbols  # k1 nonnegative, as derived
+    assert expressions["S1"] == symbols.c1 * sympy_cos(symbols.phi) + symbols.c2
+
+
+def sympy_cos(x):
+    import sympy as sp
+
+    return sp.cos(x)
+
+
+@pytest.mark.parametrize("seed", [0, 1])
+def test_sympy_expressions_are_the_model(seed):
+    """The SymPy expressions evaluate to the generated numpy model (an independent route:
+    codegen's cse-and-NumPyPrinter code of the same derivation)."""
+    import sympy as sp
+
+    from rollerracer.symbolic import symbols
+
+    rng = np.random.default_rng(seed)
+    params = ReducedParams(
+        J1=rng.uniform(1, 30), J2=rng.uniform(-5, 5), M=rng.uniform(1, 5),
+        c1=rng.uniform(0.5, 3), c2=rng.uniform(0.5, 3), delta=rng.uniform(-5, 10),
+        eps=rng.uniform(-3, 3), k1=rng.uniform(0, 1), k2=rng.uniform(0, 1),
+        b1=rng.uniform(0, 2), b2=rng.uniform(0, 2),
+    )  # fmt: skip
+    phi, dphi, ddphi, v1 = rng.uniform(-1, 1, 20), *rng.normal(size=(3, 20))
+    arguments = (symbols.phi, symbols.dphi, symbols.ddphi, symbols.v1, *symbols.REDUCED)
+    values = [params.as_dict()[s.name] for s in symbols.REDUCED]
+    expressions = printing.sympy_expressions()
+    model = Model(params)
+    expected = {"dv1": model.dv1(phi, dphi, ddphi, v1)}
+    expected["lambda1"], expected["lambda2"] = model.multipliers(phi, dphi, ddphi, v1)
+    for name, reference in expected.items():
+        f = sp.lambdify(arguments, expressions[name], "numpy")
+        np.testing.assert_allclose(f(phi, dphi, ddphi, v1, *values), reference,
+                                   rtol=1e-10, atol=1e-10)  # fmt: skip
+
+
+@pytest.mark.slow
+def test_sympy_form_round_trip_is_the_derivation():
+    """parse_expr of the printed sympy form gives the derived expressions exactly."""
+    import sympy as sp
+
+    from rollerracer.symbolic.codegen import reduced_equations
+    from rollerracer.symbolic.symbols import ddphi, dphi, v1
+
+    equations = reduced_equations()  # shared with tests/symbolic/test_codegen.py
+    expressions = printing.sympy_expressions()
+    for name in ("dv1", "lambda1", "lambda2"):
+        # the derivation's v1', lambda_i: {(i, j, k): coefficient of v1^i phi'^j phi''^k}
+        derived = sum(coefficient * v1**i * dphi**j * ddphi**k
+                      for (i, j, k), coefficient in getattr(equations, name).items())
+        assert sp.simplify(expressions[name] - derived) == 0, name
 
 
 def test_every_definition_is_used_and_every_name_defined():

@@ -52,6 +52,9 @@ __all__ = [
     "FORMS",
     "load_forms",
     "printed_form",
+    "sympy_expressions",
+    "latex_document",
+    "wrap_sum",
     "build_forms",
     "equations_json",
     "data_path",
@@ -59,7 +62,12 @@ __all__ = [
 ]
 
 #: the printed forms, in the order ``--form`` lists them
-FORMS: tuple[str, ...] = ("latex", "python", "text")
+FORMS: tuple[str, ...] = ("latex", "python", "sympy", "text")
+#: the longest line of the python, sympy and text forms (the latex form is laid out by
+#: LATEX_LINE_GLYPHS); a test checks every form against MAX_LINE_CHARS
+CODE_LINE_CHARS = 100
+#: no line of any printed form is longer than this
+MAX_LINE_CHARS = 200
 DATA_NAME = "equations.json"
 
 # --- reading the stored forms (no SymPy) ---------------------------------------------------
@@ -80,6 +88,50 @@ def printed_form(form: str) -> str:
     if form not in FORMS:
         raise InvalidParameterError(f"unknown form {form!r}; known forms: {', '.join(FORMS)}")
     return load_forms()[form]
+
+
+def latex_document() -> str:
+    """The latex form as a complete document (article, amsmath, \\allowdisplaybreaks) that
+    pdflatex compiles: what ``rollerracer equations --standalone`` writes."""
+    return (
+        "\\documentclass{article}\n"
+        "\\usepackage{amsmath}\n"
+        "\\allowdisplaybreaks\n"
+        "\\begin{document}\n"
+        "\\section*{The derived equations of the Roller Racer}\n"
+        "The reduced equation (2.6) and the multipliers (2.5) in the paper's reduced\n"
+        "parameters, as derived by rollerracer.\n"
+        + printed_form("latex")
+        + "\\end{document}\n"
+    )
+
+
+def sympy_expressions() -> dict[str, sp.Expr]:
+    """The derived equations as SymPy expressions, for a Python user: ``{name: expression}``.
+
+    The names are those of ``rollerracer equations --form sympy``: the abbreviations S1 and G,
+    A, B, C, D and ``dv1`` = v1' of (2.6), ``Lambda{i}_{p}`` and ``lambda1``, ``lambda2`` of
+    (2.5).  Every expression is written out in the symbols of
+    :mod:`rollerracer.symbolic.symbols` (phi, dphi, ddphi, v1 and the reduced parameters, with
+    their assumptions), S1 and G substituted, so ``sympy_expressions()["dv1"]`` is v1' itself.
+    Read from the stored sympy form with ``sympy.parse_expr`` (no derivation runs).
+    """
+    import ast
+
+    from sympy.parsing.sympy_parser import parse_expr
+
+    from .symbols import REDUCED, ddphi, dphi, phi, v1
+
+    text = printed_form("sympy")
+    namespace: dict[str, Any] = {s.name: s for s in (phi, dphi, ddphi, v1, *REDUCED)}
+    expressions: dict[str, sp.Expr] = {}
+    for node in ast.parse(text).body:
+        if not (isinstance(node, ast.Assign) and isinstance(node.targets[0], ast.Name)):
+            continue  # the import and the symbol declarations (the namespace has them)
+        source = " ".join(ast.get_source_segment(text, node.value).split())  # one line
+        expression = parse_expr(source, local_dict=dict(namespace))
+        namespace[node.targets[0].id] = expressions[node.targets[0].id] = expression
+    return expressions
 
 
 def data_path() -> Path:
@@ -264,7 +316,7 @@ class _Printer:
             return body
         if isinstance(coefficient, sp.Add):
             body = rf"\left({body}\right)" if self.form == "latex" else f"({body})"
-        times = " " if self.form == "latex" else "*" if self.form == "python" else " * "
+        times = " " if self.form == "latex" else " * " if self.form == "text" else "*"
         return f"{self.expr(monomial)}{times}{body}"
 
     def sum(self, terms: dict[tuple[int, int], Any]) -> str:
@@ -295,18 +347,18 @@ def _render(form: str, pieces: dict[str, Any]) -> str:
             lambda_rows.append(
                 (f"Lambda{i}_{power}", printer.sum(pieces[f"Lambda{i}"][power]), i, power)
             )
-    if form == "python":
-        lines = [
+    if form in ("python", "sympy"):
+        lines = _sympy_header() if form == "sympy" else [
             "# The derived equations of the Roller Racer (rollerracer equations --form python).",
             "# Inputs: phi, dphi, ddphi (phi', phi''), v1 and the reduced parameters",
             "# J1, J2, M, c1, c2, delta, eps, k1, k2, b1, b2; sin and cos from math or numpy.",
         ]
-        lines += [f"{name} = {value}" for name, value in rows]
-        lines.append("dv1 = (A - C)*v1 - B + D  # (2.6)")
-        for name, value, _, _ in lambda_rows:
-            lines.append(f"{name} = {value}")
-        for i in (1, 2):
-            lines.append(f"lambda{i} = Lambda{i}_2*v1**2 + Lambda{i}_1*v1 + Lambda{i}_0  # (2.5)")
+        code_rows = [*rows, ("dv1", "(A - C)*v1 - B + D  # (2.6)")]
+        code_rows += [(name, value) for name, value, _, _ in lambda_rows]
+        code_rows += [(f"lambda{i}", f"Lambda{i}_2*v1**2 + Lambda{i}_1*v1 + Lambda{i}_0  # (2.5)")
+                      for i in (1, 2)]  # fmt: skip
+        for name, value in code_rows:
+            lines += _assignment(name, value)
         return "\n".join(lines) + "\n"
     if form == "text":
         lines = [
@@ -314,14 +366,14 @@ def _render(form: str, pieces: dict[str, Any]) -> str:
             "  v1' = (A - C) v1 - B + D",
             "where",
         ]
-        lines += [f"  {name} = {value}" for name, value in rows]
+        lines += _text_rows([(name, value) for name, value in rows])
         lines += [
             "",
             "Multipliers (2.5): lambda_i = Lambda_i2 v1^2 + Lambda_i1 v1 + Lambda_i0, i = 1, 2",
             "(lambda1 is the lateral force on wheel pair 1 along n1; the force on pair 2 is",
             "-lambda2 n2), where",
         ]
-        lines += [f"  Lambda_{i}{power} = {value}" for _, value, i, power in lambda_rows]
+        lines += _text_rows([(f"Lambda_{i}{power}", value) for _, value, i, power in lambda_rows])
         return "\n".join(lines) + "\n"
     # latex
     layout = _LatexLayout(printer)
@@ -359,6 +411,101 @@ def _render(form: str, pieces: dict[str, Any]) -> str:
     return "\n".join(lines) + "\n"
 
 
+def _sympy_header() -> list[str]:
+    """The opening of the sympy form: what it is and the package's symbols, declared."""
+    from .symbols import REDUCED, ddphi, dphi, phi, v1
+
+    lines = [
+        "# The derived equations of the Roller Racer as SymPy expressions",
+        "# (rollerracer equations --form sympy). Run it as Python to define S1, G, A, B, C, D,",
+        "# dv1, Lambda1_2, ..., lambda2 (each right-hand side is also read by sympy.parse_expr);",
+        "# rollerracer.symbolic.printing.sympy_expressions() returns them as a dict. The symbols",
+        "# are those of rollerracer.symbolic.symbols, with the same assumptions.",
+        "from sympy import cos, sin, symbols",
+    ]
+    for family in ((phi, dphi, ddphi, v1), REDUCED):
+        groups: dict[str, list[str]] = {}
+        for symbol in family:
+            groups.setdefault(_assumption(symbol), []).append(symbol.name)
+        for assumption, names in groups.items():
+            lines.append(f'{", ".join(names)} = symbols("{" ".join(names)}", {assumption}=True)')
+    return lines
+
+
+def _assumption(symbol) -> str:
+    """The one assumption the package's symbol was declared with (checked to rebuild it)."""
+    import sympy as sp
+
+    for assumption in ("positive", "nonnegative", "real"):
+        if getattr(symbol, f"is_{assumption}") and sp.Symbol(symbol.name, **{assumption: True}) \
+                == symbol:
+            return assumption
+    raise ValueError(f"symbol {symbol!r} has assumptions the sympy form cannot declare")
+
+
+def _assignment(name: str, value: str) -> list[str]:
+    """``name = value`` as Python lines of at most CODE_LINE_CHARS (parenthesised if broken)."""
+    code, _, comment = value.partition("  # ")
+    tail = f"  # {comment}" if comment else ""
+    if len(name) + 3 + len(value) <= CODE_LINE_CHARS:
+        return [f"{name} = {value}"]
+    lines = wrap_sum(code, 4, 4)
+    return [f"{name} = (", " " * 4 + lines[0], *lines[1:], f"){tail}"]
+
+
+def _text_rows(rows: list[tuple[str, str]]) -> list[str]:
+    """The ``  name = value`` rows of the text form, broken into lines of CODE_LINE_CHARS."""
+    lines = []
+    for name, value in rows:
+        prefix = f"  {name} = "
+        broken = wrap_sum(value, len(prefix), 6)
+        lines += [prefix + broken[0], *broken[1:]]
+    return lines
+
+
+def wrap_sum(text: str, first: int, indent: int, width: int = CODE_LINE_CHARS) -> list[str]:
+    """``text`` (a printed expression) broken before binary ``+``/``-`` into lines of at most
+    ``width`` characters; the first line is to follow ``first`` characters, the others are
+    indented by ``indent`` spaces (and included in the returned strings).
+
+    The outermost sums are broken first; a piece still too long is broken inside its
+    parentheses, one indentation step (4) further in.  The breaks are inside parentheses or
+    the caller's own brackets, so a Python expression stays valid.
+    """
+    return [(" " * col if k else "") + line
+            for k, (col, line) in enumerate(_wrap(text, first, indent, width))]  # fmt: skip
+
+
+def _wrap(text: str, first: int, indent: int, width: int) -> list[tuple[int, str]]:
+    if first + len(text) <= width:
+        return [(first, text)]
+    depth, cuts = 0, {}
+    for i, char in enumerate(text):
+        if char in "([{":
+            depth += 1
+        elif char in ")]}":
+            depth -= 1
+        elif char in "+-" and text[i - 1 : i] == " " and text[i + 1 : i + 2] == " ":
+            cuts.setdefault(depth, []).append(i)
+    if not cuts:
+        return [(first, text)]  # nothing to break at (a test checks the result's width)
+    bounds = [0, *cuts[min(cuts)], len(text)]
+    pieces = [text[a:b].strip() for a, b in zip(bounds, bounds[1:], strict=False)]
+    lines: list[tuple[int, str]] = []
+    column, current = first, pieces[0]
+    for piece in pieces[1:]:
+        if column + len(current) + 1 + len(piece) <= width:
+            current = f"{current} {piece}"
+        else:
+            lines.append((column, current))
+            column, current = indent, piece
+    lines.append((column, current))
+    out: list[tuple[int, str]] = []
+    for column, line in lines:
+        out += _wrap(line, column, column + 4, width)
+    return out
+
+
 def _used_abbreviations(pieces: dict[str, Any], symbols, definitions) -> set:
     """The abbreviations that occur in the printed coefficients (or in a used definition)."""
     expressions = []
@@ -380,6 +527,9 @@ def _used_abbreviations(pieces: dict[str, Any], symbols, definitions) -> set:
 LATEX_LINE_GLYPHS = 50
 #: a factor wider than this (glyphs) in a numerator gets a name N_k, written out below
 LATEX_INLINE_GLYPHS = 34
+#: a product of such narrower factors wider than this gets its widest sum named too (it would
+#: otherwise make one line of a fraction and its monomial wider than a line)
+LATEX_PRODUCT_GLYPHS = 44
 
 
 def _tidy_latex(text: str) -> str:
@@ -432,20 +582,29 @@ class _LatexLayout:
             return rf"{self._name(expr.base)}^{{{self.latex(expr.exp)}}}"
         if isinstance(expr, sp.Mul):
             coefficient, factors = expr.as_coeff_mul()
+            sign = "- " if coefficient < 0 else ""
+            number = abs(coefficient)
+            lead = sign + ("" if number == 1 else self.latex(number) + " ")
+            sums = [isinstance(f, sp.Add) or (isinstance(f, sp.Pow) and isinstance(f.base, sp.Add))
+                    for f in factors]  # fmt: skip
             parts = []
-            for factor in factors:
-                wide = latex_glyphs(self.latex(factor)) > LATEX_INLINE_GLYPHS
-                if wide and (isinstance(factor, sp.Add) or (
-                        isinstance(factor, sp.Pow) and isinstance(factor.base, sp.Add))):
+            for factor, is_sum in zip(factors, sums, strict=True):
+                if is_sum and latex_glyphs(self.latex(factor)) > LATEX_INLINE_GLYPHS:
                     parts.append(self.short(factor, 0))
+                    sums[len(parts) - 1] = False  # named already
                 elif isinstance(factor, sp.Add):
                     parts.append(rf"\left({self.latex(factor)}\right)")
                 else:
                     parts.append(self.latex(factor))
-            sign = "- " if coefficient < 0 else ""
-            number = abs(coefficient)
-            lead = "" if number == 1 else self.latex(number) + " "
-            return sign + lead + " ".join(parts)
+            # a product of sums each narrow enough may still be too wide for a line: name the
+            # widest remaining sum until the product fits
+            width = max(budget, LATEX_PRODUCT_GLYPHS)
+            while latex_glyphs(lead + " ".join(parts)) > width and any(sums):
+                widest = max((i for i, is_sum in enumerate(sums) if is_sum),
+                             key=lambda i: latex_glyphs(parts[i]))  # fmt: skip
+                parts[widest] = self.short(factors[widest], 0)
+                sums[widest] = False
+            return lead + " ".join(parts)
         return text
 
     def broken(self, expr) -> list[str]:
