@@ -24,10 +24,16 @@ in whichever of cos(phi), S1 or S2 gives the shortest expression.  Every rewritt
 coefficient is checked numerically against the derived one before it is printed.  Only the
 abbreviations that occur are defined.
 
-The latex form fits a page: a numerator wider than LATEX_INLINE_GLYPHS is named N_k and
-written out after its equation, every row and every N_k broken at its top-level sums into
-lines of at most LATEX_LINE_GLYPHS (a test compiles it with pdflatex and checks that no line
-is overfull).
+The latex form fits a page: a numerator wider than LATEX_INLINE_GLYPHS (or a product of
+narrower sums wider than LATEX_PRODUCT_GLYPHS) is named N_k and written out after its
+equation, every row and every N_k broken at its top-level sums into lines of at most
+LATEX_LINE_GLYPHS (a test compiles :func:`latex_document` with pdflatex and checks that no line
+is overfull).  The python, sympy and text forms are broken before + and - into lines of at
+most CODE_LINE_CHARS (:func:`wrap_sum`); no line of any form exceeds MAX_LINE_CHARS.
+
+The sympy form is Python code defining the equations as SymPy expressions in the package's
+symbols; :func:`sympy_expressions` reads it back with ``sympy.parse_expr`` into
+``{name: expression}`` for a Python user (a slow test checks they equal the derivation).
 """
 
 from __future__ import annotations
