@@ -13,6 +13,7 @@ from dataclasses import dataclass
 
 import numpy as np
 import pytest
+from scipy.integrate import trapezoid
 
 import rollerracer as rr
 from rollerracer._validate import finite_float, positive
@@ -92,7 +93,12 @@ def test_simulate_with_two_engines_that_agree():
 
 def test_analyze_takes_it():
     result = rr.analyze(_scenario())
-    assert result.as_dict()["attractor_mean_v1"] > 0
+    # the mean speed over the last period of a long direct run (on the attractor by then:
+    # the Floquet multiplier is about 0.75 a period), by the trapezoid rule on 2001 samples
+    t = np.linspace(400.0 - GAIT.period, 400.0, 2001)
+    ode = rr.simulate(_scenario(t_end=400.0), engine="ode", rtol=1e-11, atol=1e-12, t_eval=t)
+    mean = trapezoid(ode.v1, ode.t) / GAIT.period
+    assert result.regime == "viscous" and result.v1_mean == pytest.approx(mean, rel=1e-6)
 
 
 def test_a_sweep_takes_it(tmp_path):
@@ -100,11 +106,14 @@ def test_a_sweep_takes_it(tmp_path):
     from rollerracer.studies import loads_study, open_study, run_study
 
     (tmp_path / "base.toml").write_text(_scenario().dumps(), encoding="utf-8")
-    study = loads_study('base = "base.toml"\nquantities = ["speed_gain_per_period"]\n'
+    study = loads_study('base = "base.toml"\nquantities = ["v1_mean"]\n'
                         "[axes]\nk = [1.0, 4.0]\n", folder=tmp_path)  # fmt: skip
     run_study(study, tmp_path / "s.zarr", serial=True, progress=False)
-    values = open_study(tmp_path / "s.zarr")["speed_gain_per_period"].values
-    assert np.all(np.isfinite(values))
+    ds = open_study(tmp_path / "s.zarr")
+    assert ds["error"].values.tolist() == [0, 0]
+    for k, value in zip([1.0, 4.0], ds["v1_mean"].values, strict=True):
+        direct = rr.analyze(_scenario().with_overrides({"k": k})).v1_mean
+        assert value == pytest.approx(direct, rel=1e-9)
 
 
 def test_the_explorer_problem_takes_it():

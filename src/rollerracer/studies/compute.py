@@ -16,6 +16,7 @@ from typing import Any
 import numpy as np
 
 from ..analysis.grid import invalid_points
+from ..controls import Fourier, Harmonic
 from ..errors import (
     ConfigError,
     IntegrationError,
@@ -94,7 +95,7 @@ def compute_chunk(payload: Study | Mapping[str, Any], index: int) -> dict[str, n
         g = group(gname)
         opts = dict(options)
         per_point = list(specs)
-        if g.grid is not None and opts.get("engine") == "grid":
+        if g.grid is not None and opts.get("engine") == "grid" and _griddable(study, values):
             gridded = [q for q in specs if q.quantity.grid]
             if gridded:
                 per_point = [q for q in specs if not q.quantity.grid]
@@ -126,6 +127,13 @@ def compute_chunk(payload: Study | Mapping[str, Any], index: int) -> dict[str, n
     result = {name: arr.reshape(shape + arr.shape[1:]) for name, arr in out.items()}
     result["error"] = error.reshape(shape)
     return result
+
+
+def _griddable(study, values: Mapping[str, Any]) -> bool:
+    """Whether the grid engine can take the chunk: it varies harmonic and Fourier
+    coefficients, so the base's control must be one of those (another control, e.g. one
+    registered by a user, is computed point by point)."""
+    return isinstance(study.base.control, Harmonic | Fourier)
 
 
 def _grid_group(study, g, opts, gridded, values, out, error) -> None:

@@ -119,8 +119,8 @@ def _option_keys() -> tuple[str, ...]:
 
 def axis_keys_text(control: Any = None) -> str:
     """The allowed axis keys (for a base with ``control``), for error messages."""
-    if control is not None and is_torque_control(control):
-        controls = f"{' '.join(flat_control_keys(control))} (the hinge control)"
+    if control is not None and not isinstance(control, Harmonic | Fourier):
+        controls = f"{' '.join(flat_control_keys(control))} (the base's {control.kind} control)"
     else:
         controls = "alpha Omega beta (harmonic) or Omega a0 cos1 sin1 ... (Fourier)"
     return (f"{' '.join(PARAM_KEYS)}, {controls}, {' '.join(INITIAL_KEYS)}, t_end, "
@@ -128,9 +128,9 @@ def axis_keys_text(control: Any = None) -> str:
 
 
 def _control_key(key: str, control: Any) -> bool:
-    """Is ``key`` a key of the base's control (harmonic/Fourier keys, or the scalar keys of a
-    torque or servo control)?"""
-    if control is not None and is_torque_control(control):
+    """Is ``key`` a key of the base's control (harmonic/Fourier keys, which may turn a harmonic
+    base into a Fourier series, or the scalar keys of any other registered control)?"""
+    if control is not None and not isinstance(control, Harmonic | Fourier):
         return key in flat_control_keys(control)
     return key in ("alpha", "Omega", "beta", "a0") or _is_fourier_key(key)
 
@@ -366,10 +366,7 @@ def _base(spec: Any, folder: Path, where: str) -> Preset:
 
 
 def _fourier_form(control: Control) -> dict[str, Any]:
-    if isinstance(control, Harmonic):
-        return {"kind": "fourier", "Omega": control.Omega, "a0": control.beta, "cos": [],
-                "sin": [control.alpha]}  # fmt: skip
-    return control.as_dict()
+    return control.fourier().as_dict()
 
 
 def problem_at(base: Preset, values: Mapping[str, float]) -> tuple[Point, dict[str, float]]:
@@ -385,7 +382,7 @@ def problem_at(base: Preset, values: Mapping[str, float]) -> tuple[Point, dict[s
     control_keys = {k: v for k, v in values.items() if _control_key(k, control)}
     initial = {k: float(v) for k, v in values.items() if k in INITIAL_KEYS}
     options = {k: float(v) for k, v in values.items() if k in _option_keys()}
-    if control_keys and is_torque_control(control):
+    if control_keys and not isinstance(control, Harmonic | Fourier):
         control = override_control(control, {k: float(v) for k, v in control_keys.items()})
     elif control_keys:
         fourier = [k for k in control_keys if k == "a0" or _is_fourier_key(k)]
