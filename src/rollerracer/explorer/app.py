@@ -12,6 +12,11 @@ the run: the path and the "motion" tab), ``trajectory-hinge`` and the like (t an
 another tab, filled while that tab is shown), ``vehicle`` (the segments drawn at the chosen
 time), ``hinge`` (the marker at P) and ``summary`` (key, value rows), so a browser test can read
 exactly what is drawn.
+
+The page edits a paper preset in the reduced parameters of (2.6), dimensionless, and a physical
+preset (``toy``) in its physical parameters, in its units (SI): every input label, axis and
+summary row carries the unit of the scenario's unit system, and the title says what was run
+(the scenario's provenance, "custom, from fig9 with J1=10").
 """
 
 from __future__ import annotations
@@ -31,14 +36,18 @@ from bokeh.models import CDSView, ColumnDataSource, DataTable, IndexFilter, Span
 from bokeh.plotting import figure
 
 from ..errors import RollerRacerError
+from ..io import PHYSICAL_KEYS
 from ..presets import Preset, preset, preset_names
+from ..scenario import Scenario
 from ..trajectory import Trajectory
 from . import problem as pb
 
 __all__ = ["Explorer", "PARAM_SLIDERS", "CONTROL_SLIDERS"]
 
-#: (start, end, step) of the slider of each body parameter; the box beside a slider takes any
-#: value, even outside the range (the library decides what is allowed).
+#: (start, end, step) of the slider of each reduced body parameter (the paper's presets; a
+#: physical preset's sliders reach a factor 4 around its values: problem.slider_range); the
+#: box beside a slider takes any value, even outside the range (the library decides what is
+#: allowed).
 PARAM_SLIDERS: dict[str, tuple[float, float, float]] = {
     "J1": (0.1, 100.0, 0.1), "J2": (-50.0, 50.0, 0.1), "M": (0.1, 20.0, 0.1),
     "c1": (-10.0, 10.0, 0.05), "c2": (-10.0, 10.0, 0.05), "delta": (-50.0, 50.0, 0.1),
@@ -51,6 +60,10 @@ CONTROL_SLIDERS: dict[str, tuple[float, float, float]] = {
     "a0": (-3.15, 3.15, 0.01),
 }  # fmt: skip
 T_END_SLIDER = (1.0, 5000.0, 1.0)
+#: the time figures of the motion tab: (axis name, column whose unit the axis has)
+TIME_AXES: dict[str, tuple[str, str]] = {
+    "v1": ("v1", "v1"), "omega": ("omega", "omega"), "lambda": ("lambda", "lambda1"),
+}
 #: frames a play-through of a run takes
 PLAY_FRAMES = 200
 #: values longer than this many characters are shown below the summary table, not in it
@@ -177,10 +190,10 @@ def _keep_ranges_in_browser(fig: figure) -> figure:
     return fig
 
 
-def _time_figure(title: str, y_label: str, x_range: Any = None) -> figure:
+def _time_figure(title: str, y_label: str, x_range: Any = None, x_label: str = "t") -> figure:
     shared = {} if x_range is None else {"x_range": x_range}
     return _keep_ranges_in_browser(
-        figure(title=title, height=210, sizing_mode="stretch_width", x_axis_label="t",
+        figure(title=title, height=210, sizing_mode="stretch_width", x_axis_label=x_label,
                y_axis_label=y_label, tools="pan,wheel_zoom,box_zoom,reset,save", **shared))
 
 
@@ -196,24 +209,39 @@ class Explorer(pn.viewable.Viewer):
     page inline; ``.servable()`` adds it to a ``panel serve`` app; ``rollerracer explore``
     serves one per browser session.
 
+    Args:
+        preset: the preset shown first.
+        engine: the engine selected first (:data:`.problem.ENGINES`).
+        **overrides: flat changes of the preset's scenario, any key of its
+            ``Scenario.override_keys()`` (``Explorer(preset="toy", m1=30, mu=0.3)``,
+            ``Explorer(preset="fig9", J1=10)``); the keys the page has no input for (t0, N1,
+            N2, gravity, phi_0, ...) stay in force until another preset is chosen.
+
+    Raises:
+        RollerRacerError: an unknown preset, engine or key (the message names it and lists
+            the allowed keys), or a value the library refuses.
+
     Attributes (read-only, for scripts and tests):
         problem: the problem of the result on the page (a validated Preset).
+        scenario: its :class:`~rollerracer.scenario.Scenario` (what was run).
         trajectory: the trajectory on the page.
         summary: the ``analyze`` result on the page, or None while it is computed.
         error: the message of the last refused input, or "" after a good one.
     """
 
-    def __init__(self, preset: str = "fig3", engine: str = pb.DEFAULT_ENGINE, **params: Any):
-        super().__init__(**params)
-        initial = pb.inputs_from_preset(preset, engine=engine)
-        first = pb.build_problem(initial)  # a bad preset name raises here, before any widget
+    def __init__(self, preset: str = "fig3", engine: str = pb.DEFAULT_ENGINE,
+                 **overrides: Any):
+        super().__init__()
+        initial = pb.inputs_from_overrides(preset, overrides, engine=engine)
+        first = pb.build_problem(initial)  # a bad preset or value raises here, before a widget
         self._doc = pn.state.curdoc
         self._loading = False
         self.problem: Preset = first
         self.trajectory: Trajectory | None = None
         self.summary = None
         self.error = ""
-        self._extra: tuple[tuple[str, str, tuple[str, ...]], ...] = ()
+        self._extra: tuple[Any, ...] = ()  # the extra figures shown and their unit system
+        self._units = ""  # the unit system of the axis labels
         self._shown: float | None = None  # the time at which the vehicle is drawn
         self._first = True
         self._summary_due = False
@@ -236,8 +264,15 @@ class Explorer(pn.viewable.Viewer):
                                       value=inputs.preset, width=230,
                                       css_classes=["rr-preset"])
         self.description = pn.pane.Markdown("", width=480)
-        self.param_widgets = {k: _slider(k, float(v), PARAM_SLIDERS[k])
-                              for k, v in inputs.params.items()}
+        # Both sets of body inputs exist; the preset's kind shows one (_show_vehicle), and
+        # param_widgets is the set shown (its keys are those of problem.vehicle_keys).
+        self.reduced_widgets = {k: _slider(k, 1.0, spec) for k, spec in PARAM_SLIDERS.items()}
+        self.physical_widgets = {k: _slider(k, 1.0, pb.slider_range(k, 1.0))
+                                 for k in PHYSICAL_KEYS}
+        self.param_widgets: dict[str, Any] = self.reduced_widgets
+        self.mu = w.FloatInput(label="mu (Coulomb floor; empty: knife edges)", value=None,
+                               width=230, css_classes=["rr-mu"])
+        self.mu_note = pn.pane.Markdown("", width=230, css_classes=["rr-mu-note"])
         control = dict(inputs.control)
         self.kind = w.RadioButtonGroup(label="control", options=["harmonic", "fourier"],
                                        value=control["kind"], width=230)
@@ -253,9 +288,9 @@ class Explorer(pn.viewable.Viewer):
             "sin": w.TextInput(label="sin coefficients (n = 1, 2, ...)", width=230,
                                value=", ".join(repr(c) for c in control.get("sin", []))),
         }
-        self.initial_widgets = {k: w.FloatInput(label=k, value=float(v), width=110,
-                                                css_classes=[f"rr-{k}"])
-                                for k, v in inputs.initial.items()}
+        self.initial_widgets = {k: w.FloatInput(label=k, value=float(inputs.initial.get(k, 0.0)),
+                                                width=110, css_classes=[f"rr-{k}"])
+                                for k in pb.PAGE_INITIAL_KEYS}
         self.t_end = _slider("t_end", float(inputs.t_end), T_END_SLIDER)
         self.engine = w.Select(label="engine", options=list(pb.ENGINES), value=inputs.engine,
                                width=110, css_classes=["rr-engine"])
@@ -280,22 +315,32 @@ class Explorer(pn.viewable.Viewer):
             callback=self._csv_file, filename="rollerracer-trajectory.csv",
             label="download trajectory (CSV)", color="primary", width=220)
 
-        watched = [*self.param_widgets.values(), *self.harmonic_widgets.values(),
+        watched = [*self.reduced_widgets.values(), *self.physical_widgets.values(),
+                   *self.harmonic_widgets.values(),
                    *self.fourier_widgets.values(), *self.initial_widgets.values(),
                    self.t_end, self.engine, self.samples]
         for widget in watched:
             _respond_at_once(widget)
             widget.param.watch(self._request, "value")
+        _respond_at_once(self.mu)
+        self.mu.param.watch(self._on_mu, "value")
         self.kind.param.watch(self._on_kind, "value")
         self.preset_select.param.watch(self._on_preset, "value")
         self.player.param.watch(self._on_time, "value")
         self._show_control_kind()
+        self._extra_inputs = dict(inputs.extra)
+        self._loading = True
+        try:
+            self._set_inputs(inputs)
+        finally:
+            self._loading = False
 
     def _build_figures(self) -> None:
         self.source = ColumnDataSource(data={c: [] for c in pb.BASE_COLUMNS}, name="trajectory")
         self.vehicle = ColumnDataSource(data={"xs": [], "ys": []}, name="vehicle")
         self.marker = ColumnDataSource(data={"x": [], "y": []}, name="hinge")
-        self.summary_source = ColumnDataSource(data={"key": [], "value": []}, name="summary")
+        self.summary_source = ColumnDataSource(data={"key": [], "value": [], "unit": []},
+                                               name="summary")
 
         path = figure(title="path of the hinge P", height=420, sizing_mode="stretch_width",
                       match_aspect=True, x_axis_label="x", y_axis_label="y",
@@ -336,8 +381,12 @@ class Explorer(pn.viewable.Viewer):
         # Short values in the table; sentences (e.g. motion_basis) below it, where they wrap.
         self.summary_view = CDSView(filter=IndexFilter(indices=[]))
         self.summary_grid = DataTable(source=self.summary_source, view=self.summary_view,
-                                      columns=[TableColumn(field="key", title="quantity"),
-                                               TableColumn(field="value", title="value")],
+                                      columns=[TableColumn(field="key", title="quantity",
+                                                           width=190),
+                                               TableColumn(field="value", title="value",
+                                                           width=200),
+                                               TableColumn(field="unit", title="unit",
+                                                           width=80)],
                                       index_position=None, height=300, width=470,
                                       name="summary-table")  # fmt: skip
         self.summary_table = pn.pane.Bokeh(self.summary_grid)
@@ -365,7 +414,9 @@ class Explorer(pn.viewable.Viewer):
     def _build_layout(self) -> pn.viewable.Viewable:
         controls = pn.Column(
             pn.pane.Markdown("### Problem"), self.preset_select, self.description,
-            pn.pane.Markdown("### Body"), *self.param_widgets.values(),
+            pn.pane.Markdown("### Body"), *self.reduced_widgets.values(),
+            *self.physical_widgets.values(),
+            pn.pane.Markdown("### Floor"), self.mu, self.mu_note,
             pn.pane.Markdown("### Control phi(t)"), self.kind,
             *self.harmonic_widgets.values(), *self.fourier_widgets.values(),
             pn.pane.Markdown("### Initial state and run"),
@@ -385,11 +436,10 @@ class Explorer(pn.viewable.Viewer):
         side = pn.Column(pn.pane.Markdown("### analyze"), self.summary_table,
                          self.summary_notes, self.download_config, self.download_csv,
                          width=480)
-        title = pn.pane.Markdown(
-            "## Roller Racer explorer\nBizyaev, Borisov, Mamaev, *Regular and Chaotic Dynamics*"
-            " 23 (2018) 983-994. Dimensionless; angles in radians.", sizing_mode="stretch_width")
-        return pn.Column(title, pn.Row(controls, panes, side, sizing_mode="stretch_width"),
-                         sizing_mode="stretch_width")
+        self.title_pane = pn.pane.Markdown("", sizing_mode="stretch_width",
+                                           css_classes=["rr-title"])
+        body = pn.Row(controls, panes, side, sizing_mode="stretch_width")
+        return pn.Column(self.title_pane, body, sizing_mode="stretch_width")
 
     def __panel__(self) -> pn.viewable.Viewable:
         if self._doc is None:
@@ -419,6 +469,8 @@ class Explorer(pn.viewable.Viewer):
             t_end=self.t_end.value,
             engine=self.engine.value,
             samples=self.samples.value,
+            mu=self.mu.value,
+            extra=dict(self._extra_inputs),
         )
 
     def _request(self, *events: Any) -> None:
@@ -441,34 +493,66 @@ class Explorer(pn.viewable.Viewer):
         self.load_preset(event.new)
 
     def load_preset(self, name: str) -> None:
-        """Set every input to the preset ``name`` and recompute once."""
+        """Set every input to the preset ``name`` and recompute once (the keyword overrides
+        of the constructor are dropped; the engine switches as the floor asks:
+        problem.engine_for_floor)."""
         inputs = pb.inputs_from_preset(name, engine=self.engine.value,
                                        samples=self.samples.value)
+        self._extra_inputs = {}
         self._loading = True
         try:
-            if self.preset_select.value != name:
-                self.preset_select.value = name
-            for k, v in inputs.params.items():
-                self._set(self.param_widgets[k], float(v), PARAM_SLIDERS[k])
-            control = dict(inputs.control)
-            self.kind.value = control["kind"]
-            group = self.harmonic_widgets if control["kind"] == "harmonic" else {
-                k: self.fourier_widgets[k] for k in ("Omega", "a0")}
-            for k, widget in group.items():
-                self._set(widget, float(control[k]), CONTROL_SLIDERS[k])
-            if control["kind"] == "fourier":
-                for k in ("cos", "sin"):
-                    self.fourier_widgets[k].value = ", ".join(repr(c) for c in control[k])
-            for k, v in inputs.initial.items():
-                self.initial_widgets[k].value = float(v)
-            self._set(self.t_end, float(inputs.t_end), T_END_SLIDER)
+            self._set_inputs(inputs)
+            self.engine.value = pb.engine_for_floor(self.engine.value, inputs.mu is not None)
         finally:
             self._loading = False
         self._request()
 
+    def _set_inputs(self, inputs: pb.Inputs) -> None:
+        """Set every input to ``inputs``: the body inputs of its preset's kind (physical or
+        reduced) with ranges around the preset's values, and every label in its units."""
+        base = preset(inputs.preset)
+        system = base.units
+        if self.preset_select.value != inputs.preset:
+            self.preset_select.value = inputs.preset
+        physical = base.physical is not None
+        keys = pb.vehicle_keys(base)
+        for group, shown in ((self.reduced_widgets, not physical),
+                             (self.physical_widgets, physical)):
+            for k, widget in group.items():
+                widget.visible = shown and k in keys
+        self.param_widgets = {k: (self.physical_widgets if physical else self.reduced_widgets)[k]
+                              for k in keys}
+        reference = base.scenario.vehicle.as_dict()
+        for k, widget in self.param_widgets.items():
+            spec = pb.slider_range(k, float(reference[k])) if physical else PARAM_SLIDERS[k]
+            widget.name = pb.input_label(k, system)
+            self._set(widget, float(inputs.params[k]), spec)
+        control = dict(inputs.control)
+        self.kind.value = control["kind"]
+        group = self.harmonic_widgets if control["kind"] == "harmonic" else {
+            k: self.fourier_widgets[k] for k in ("Omega", "a0")}
+        for k, widget in group.items():
+            self._set(widget, float(control[k]), CONTROL_SLIDERS[k])
+        if control["kind"] == "fourier":
+            for k in ("cos", "sin"):
+                self.fourier_widgets[k].value = ", ".join(repr(c) for c in control[k])
+        for k, widget in self.initial_widgets.items():
+            widget.value = float(inputs.initial.get(k, 0.0))
+        self._set(self.t_end, float(inputs.t_end), T_END_SLIDER)
+        labelled = [*self.harmonic_widgets.items(), ("Omega", self.fourier_widgets["Omega"]),
+                    ("a0", self.fourier_widgets["a0"]), *self.initial_widgets.items(),
+                    ("t_end", self.t_end)]
+        for k, widget in labelled:
+            widget.name = pb.input_label(k, system)
+        self.mu.value = inputs.mu
+        self.mu.disabled = not physical
+        self.mu_note.object = "" if physical else (
+            "A Coulomb floor needs a physical racer (masses and offsets): choose *toy*.")
+
     @staticmethod
     def _set(widget: Any, value: float, spec: tuple[float, float, float]) -> None:
-        widget.param.update(start=min(spec[0], value), end=max(spec[1], value), value=value)
+        widget.param.update(start=min(spec[0], value), end=max(spec[1], value), step=spec[2],
+                            value=value)
 
     def _on_kind(self, event: Any) -> None:
         """Switch the control kind, starting the new one from the same phi(t) where possible."""
@@ -491,6 +575,22 @@ class Explorer(pn.viewable.Viewer):
             widget.visible = harmonic
         for widget in self.fourier_widgets.values():
             widget.visible = not harmonic
+
+    def _on_mu(self, event: Any) -> None:
+        """A floor on or off: switch the engine to one that has it (problem.engine_for_floor)
+        and recompute once."""
+        if self._loading:
+            return
+        try:
+            floor = pb.floor_given(event.new)
+        except RollerRacerError:
+            return self._request()  # the run shows the library's message
+        self._loading = True
+        try:
+            self.engine.value = pb.engine_for_floor(self.engine.value, floor)
+        finally:
+            self._loading = False
+        self._request()
 
     def _on_time(self, event: Any) -> None:
         self._draw_time(event.new)
@@ -559,6 +659,8 @@ class Explorer(pn.viewable.Viewer):
         self.problem, self.trajectory, self.error = run.problem, traj, ""
         self.error_pane.visible = False
         self.error_pane.object = ""
+        self._show_units(traj)
+        self._show_title(run.problem.scenario)
         data = run.data or {"motion": pb.plotted_columns(traj, "motion")}
         self.source.data = data["motion"]
         self._update_extra(traj)
@@ -590,6 +692,29 @@ class Explorer(pn.viewable.Viewer):
             f"{traj.engine} engine, {n} samples, t_end = {traj.t[-1]:g}: "
             f"computed in {run.seconds * 1e3:.0f} ms")
 
+    def _show_units(self, traj: Trajectory) -> None:
+        """Axis labels in the run's units ("v1 [m/s]" in SI, "v1" for the paper's)."""
+        if traj.units == self._units:
+            return
+        self._units = traj.units
+        self.path_figure.xaxis.axis_label = pb.column_label(traj, "x")
+        self.path_figure.yaxis.axis_label = pb.column_label(traj, "y")
+        for key, fig in self.time_figures.items():
+            fig.xaxis.axis_label = pb.column_label(traj, "t")
+            name, column = TIME_AXES[key]
+            fig.yaxis.axis_label = pb.column_label(traj, column, name)
+
+    def _show_title(self, scenario: Scenario) -> None:
+        """The title says what was run (the scenario's provenance) and in which units."""
+        units = ("SI units (m, kg, s, N)" if scenario.units == "SI" else
+                 "Dimensionless (the paper's reduced units)")
+        self.title_pane.object = (
+            f"## Roller Racer explorer: {scenario.label}\nBizyaev, Borisov, Mamaev, *Regular "
+            f"and Chaotic Dynamics* 23 (2018) 983-994. {units}; angles in radians.")
+        doc = self._doc
+        if doc is not None and doc.session_context is not None:
+            doc.title = f"Roller Racer explorer: {scenario.label}"
+
     def _apply_summary(self, problem: Preset, result: Any) -> None:
         if problem is not self.problem:
             return  # a newer run is on the page; its own summary follows
@@ -598,7 +723,7 @@ class Explorer(pn.viewable.Viewer):
             rows = [("error", result)]
         else:
             self.summary = result
-            rows = pb.summary_rows(result)
+            rows = pb.summary_rows(result, problem.units, problem.floor)
         short = [i for i, (_, v) in enumerate(rows) if len(v) <= LONG_TEXT]
         # The table redraws its rows when the indices of its filter change, not when only
         # the data do (Bokeh 3.9: a new summary with as many short rows as the last one stayed
@@ -606,7 +731,9 @@ class Explorer(pn.viewable.Viewer):
         # own. The indices change in place: a new filter model would make Bokeh walk the
         # whole document again (hundreds of milliseconds on the event loop).
         self.summary_view.filter.indices = []
-        self.summary_source.data = {"key": [k for k, _ in rows], "value": [v for _, v in rows]}
+        units = [pb.summary_unit(k, problem.units) if v != "(none)" else "" for k, v in rows]
+        self.summary_source.data = {"key": [k for k, _ in rows], "value": [v for _, v in rows],
+                                    "unit": units}
         self.summary_view.filter.indices = short
         self.summary_grid.height = 26 * (len(short) + 1) + 4
         self.summary_notes.object = "\n\n".join(
@@ -616,14 +743,16 @@ class Explorer(pn.viewable.Viewer):
         """Tabs for the columns beyond the base ones (pb.extra_figures), rebuilt only when the
         set of columns changes."""
         figures = pb.extra_figures(traj)
-        if figures == self._extra:
+        if (figures, traj.units) == self._extra:
             return
-        self._extra = figures
+        self._extra = (figures, traj.units)
         del self.spans[len(self.time_figures):]
         self._tab_sources: dict[str, ColumnDataSource] = {}
         tabs: dict[str, list[pn.pane.Bokeh]] = {}
         for tab, title, columns in figures:
-            fig = _time_figure(title, columns[0] if len(columns) == 1 else "", self._shared_range)
+            fig = _time_figure(title, pb.column_label(traj, columns[0],
+                                                      columns[0] if len(columns) == 1 else ""),
+                               self._shared_range, pb.column_label(traj, "t"))
             if tab not in self._tab_sources:  # the tab's own source: see _fill_shown_tab
                 self._tab_sources[tab] = ColumnDataSource(name=f"trajectory-{tab}", data={
                     c: [] for c in ("t", *(c for t, _, cs in figures if t == tab for c in cs))})
@@ -634,6 +763,11 @@ class Explorer(pn.viewable.Viewer):
         self.tabs[:] = [("motion", self.tabs.objects[0]), *[
             (tab, pn.Column(*panes, sizing_mode="stretch_width")) for tab, panes in tabs.items()]]
         self.tabs.active = active if active < len(self.tabs.objects) else 0
+
+    @property
+    def scenario(self) -> Scenario:
+        """The scenario of the result on the page."""
+        return self.problem.scenario
 
     @property
     def _shown_tab(self) -> str:
