@@ -284,20 +284,22 @@ def slider_range(name: str, value: float) -> tuple[float, float, float]:
     return start, end, _nice_step(end - start)
 
 
-def _with_unit(name: str, text: str) -> str:
-    return name if text == "1" else f"{name} [{text}]"
+def _with_unit(name: str, text: str, system: str) -> str:
+    """``"name [unit]"`` in SI; the name alone for a pure number and in the paper's
+    dimensionless system (the page's title says "dimensionless; angles in radians")."""
+    return name if text == "1" or system != "SI" else f"{name} [{text}]"
 
 
 def input_label(name: str, system: str) -> str:
-    """The label of an input: ``"m1 [kg]"``, ``"I1 [kg m^2]"`` in SI, ``"J1"`` for a pure
-    number (:func:`rollerracer.units.quantity_unit`)."""
-    return _with_unit(name, quantity_unit(name, system))
+    """The label of an input: ``"m1 [kg]"``, ``"I1 [kg m^2]"`` in SI
+    (:func:`rollerracer.units.quantity_unit`), ``"J1"`` for the paper's presets."""
+    return _with_unit(name, quantity_unit(name, system), system)
 
 
 def column_label(traj: Trajectory, column: str, name: str | None = None) -> str:
     """An axis label of ``column`` in the run's units: ``"v1 [m/s]"`` (SI), ``"v1"`` (the
     paper's); ``name`` replaces the column's name (``""``: the unit alone, ``"[J]"``)."""
-    text = _with_unit(column if name is None else name, traj.column_units(column))
+    text = _with_unit(column if name is None else name, traj.column_units(column), traj.units)
     return text.strip()
 
 
@@ -321,11 +323,11 @@ SUMMARY_DIMENSIONS: dict[str, str] = {
 
 
 def summary_unit(key: str, system: str) -> str:
-    """The unit of the summary's ``key`` in the unit ``system`` ("" for a text or a number
-    without unit)."""
+    """The unit of the summary's ``key`` in SI ("" for a text, a pure number and every
+    number of the paper's dimensionless system)."""
     dimension = SUMMARY_DIMENSIONS.get(key, QUANTITIES.get(key))
     text = unit(dimension, system) if dimension is not None else "1"
-    return "" if text == "1" else text
+    return "" if text == "1" or system != "SI" else text
 
 
 def _format(value: Any, key: str = "", system: str = "dimensionless") -> str:
