@@ -22,7 +22,9 @@ from rollerracer.analysis.summary import analyze  # noqa: E402
 from rollerracer.errors import InvalidParameterError, SingularControlError  # noqa: E402
 from rollerracer.explorer import Explorer  # noqa: E402
 from rollerracer.explorer import problem as pb  # noqa: E402
-from rollerracer.io import loads_config  # noqa: E402
+from rollerracer.friction import Coulomb  # noqa: E402
+from rollerracer.io import PARAM_KEYS, PHYSICAL_KEYS, loads_config  # noqa: E402
+from rollerracer.scenario import Scenario  # noqa: E402
 
 
 def library_run(problem, engine=pb.DEFAULT_ENGINE):
@@ -289,3 +291,102 @@ def test_explorer_renders_inline_in_a_notebook():
     html = bundle["text/html"]
     assert all(f'"name":"{name}"' in html.replace(" ", "")
                for name in ("trajectory", "vehicle", "summary"))
+
+
+# ------------------------------------------------------------- the scenario on the page
+def test_a_physical_preset_shows_its_physical_parameters_with_units():
+    """Explorer(preset="toy", m1=30): the body inputs are the physical fields with their SI
+    units, the run is rr.simulate of the overridden scenario, the axes, the summary's units
+    and the title say so, and the download is that scenario."""
+    e = Explorer(preset="toy", m1=30)
+    scenario = rr.preset("toy").scenario.with_overrides({"m1": 30})
+    assert e.scenario == scenario and e.scenario.label == "custom, from toy with m1=30"
+    assert list(e.param_widgets) == list(PHYSICAL_KEYS)
+    assert e.param_widgets["m1"].value == 30 and e.param_widgets["m1"].name == "m1 [kg]"
+    assert e.param_widgets["I1"].name == "I1 [kg m^2]"
+    assert all(w.visible for w in e.param_widgets.values())
+    assert not any(w.visible for w in e.reduced_widgets.values())
+    assert e.t_end.name == "t_end [s]" and e.harmonic_widgets["Omega"].name == "Omega [rad/s]"
+    assert_same_run(e.trajectory, rr.simulate(scenario, engine=pb.DEFAULT_ENGINE,
+                                              samples=pb.DEFAULT_SAMPLES))
+    assert e.trajectory.units == "SI"
+    assert [f.yaxis.axis_label for f in e.time_figures.values()] == [
+        "v1 [m/s]", "omega [rad/s]", "lambda [N]"]
+    assert e.path_figure.xaxis.axis_label == "x [m]"
+    assert e.time_figures["v1"].xaxis.axis_label == "t [s]"
+    units = dict(zip(e.summary_source.data["key"], e.summary_source.data["unit"], strict=True))
+    assert units["period"] == "s" and units["speed_gain_per_period"] == "m/s"
+    assert "custom, from toy with m1=30" in e.title_pane.object
+    assert "SI units" in e.title_pane.object and "Dimensionless" not in e.title_pane.object
+    assert Scenario.loads(e.config_text()) == scenario
+    # a slider step changes the provenance by value
+    e.param_widgets["I2"].value = 0.03
+    e.wait()
+    assert e.scenario.label == "custom, from toy with m1=30, I2=0.03"
+    assert "I2=0.03" in e.title_pane.object
+
+
+def test_a_paper_preset_keeps_its_reduced_inputs_without_units():
+    e = Explorer(preset="fig9", J1=10)
+    assert e.scenario == rr.preset("fig9").scenario.with_overrides({"J1": 10})
+    assert e.scenario.label == "custom, from fig9 with J1=10"
+    assert list(e.param_widgets) == list(PARAM_KEYS) and e.param_widgets["J1"].value == 10
+    assert e.param_widgets["J1"].name == "J1" and e.t_end.name == "t_end"
+    assert not any(w.visible for w in e.physical_widgets.values())
+    assert [f.yaxis.axis_label for f in e.time_figures.values()] == ["v1", "omega", "lambda"]
+    assert set(e.summary_source.data["unit"]) == {""}
+    assert "custom, from fig9 with J1=10" in e.title_pane.object
+    assert "Dimensionless" in e.title_pane.object
+    assert e.mu.disabled and "toy" in e.mu_note.object
+    assert "with J1=10" in e.config_text().splitlines()[0]
+    # a preset switch swaps the inputs, their units and ranges, and drops the overrides
+    e.load_preset("toy")
+    e.wait()
+    assert e.scenario == rr.preset("toy").scenario and e.scenario.label == "preset toy"
+    assert e.param_widgets["m1"].name == "m1 [kg]" and not e.mu.disabled
+    m1 = e.param_widgets["m1"]
+    assert (m1.start, m1.end) == pb.slider_range("m1", 22.0)[:2]
+    e.load_preset("fig3")
+    e.wait()
+    assert e.scenario == rr.preset("fig3").scenario and e.param_widgets["J1"].visible
+
+
+def test_keyword_overrides_are_checked_by_the_library():
+    from rollerracer.errors import ConfigError
+
+    with pytest.raises(ConfigError, match="unknown key.*'m1'.*allowed keys: J1"):
+        Explorer(preset="fig9", m1=3.0)
+    with pytest.raises(ConfigError, match="unknown key.*'warp'"):
+        Explorer(preset="toy", warp=1)
+    with pytest.raises(InvalidParameterError, match="m1 must be > 0, got -1"):
+        Explorer(preset="toy", m1=-1)
+    with pytest.raises(InvalidParameterError, match="physical racer"):
+        Explorer(preset="fig9", mu=0.3)
+    e = Explorer(preset="toy", t_end=2.0, mu=0.25, N1=180.0, N2=70.0)
+    assert e.scenario.floor == Coulomb(0.25, normal_loads=(180.0, 70.0))
+    assert e.trajectory.engine == "skidding"  # the engine follows the floor
+
+
+def test_mu_switches_the_floor_and_the_engine():
+    """mu > 0 puts the toy on a Coulomb floor (weight split with g = 9.81) and selects the
+    skidding engine; clearing it gives the knife edges and the default engine back."""
+    e = Explorer(preset="toy", t_end=2.0)
+    assert e.scenario.floor is None and e.engine.value == pb.DEFAULT_ENGINE
+    e.mu.value = 0.3
+    e.wait()
+    floored = rr.preset("toy").scenario.with_overrides({"t_end": 2.0, "mu": 0.3})
+    assert e.error == "" and e.scenario == floored
+    assert e.scenario.floor == Coulomb(0.3, gravity=9.81)
+    assert e.engine.value == "skidding" and e.trajectory.engine == "skidding"
+    assert_same_run(e.trajectory, rr.simulate(floored, engine="skidding",
+                                              samples=pb.DEFAULT_SAMPLES))
+    assert "slip1" in e.trajectory.columns and "more" in tab_titles(e)
+    assert e.summary_source.data["key"][-1] == "floor"
+    assert "[floor]" in e.config_text()
+    e.mu.value = -0.5
+    e.wait()
+    assert e.error == "mu must be >= 0, got -0.5" and e.scenario == floored
+    e.mu.value = None
+    e.wait()
+    assert e.error == "" and e.scenario.floor is None
+    assert e.engine.value == pb.DEFAULT_ENGINE and e.trajectory.engine == pb.DEFAULT_ENGINE

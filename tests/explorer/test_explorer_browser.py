@@ -82,13 +82,16 @@ def assert_summary(rows: dict, problem) -> None:
 
 
 def assert_table_shows(page, summary: dict, timeout: float = 10.0) -> None:
-    """The table on screen shows the summary's short rows (sentences go below it)."""
+    """The table on screen shows the summary's short rows (sentences go below it); the
+    third cell of a row is its unit (none for the paper's dimensionless presets)."""
     expected = {k: v for k, v in zip(summary["key"], summary["value"], strict=True)
                 if len(v) <= LONG_TEXT}
     deadline = time.monotonic() + timeout
-    while (shown := dict(table_rows(page))) != expected and time.monotonic() < deadline:
+    while ((shown := {row[0]: row[1] for row in table_rows(page)}) != expected
+           and time.monotonic() < deadline):
         time.sleep(0.1)  # the grid redraws its rows on the frame after the data arrive
     assert shown == expected
+    assert all(row[2] == "" for row in table_rows(page))
 
 
 def download(page, label: str, path):

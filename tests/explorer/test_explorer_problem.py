@@ -141,7 +141,8 @@ def test_labels_carry_the_units_of_the_scenario():
     assert pb.column_label(fig3, "v1") == "v1" and pb.column_label(fig3, "omega") == "omega"
     assert pb.summary_unit("period", "SI") == "s"
     assert pb.summary_unit("mean_acceleration", "SI") == "m/s^2"
-    assert pb.summary_unit("motion", "SI") == "" and pb.summary_unit("period", "dimensionless") == ""
+    assert pb.summary_unit("motion", "SI") == ""
+    assert pb.summary_unit("period", "dimensionless") == ""
 
 
 def test_summary_rows_give_energy_units_and_a_floor_note():

@@ -170,7 +170,8 @@ def inputs_from_overrides(name: str, overrides: Mapping[str, Any],
                           samples: int = DEFAULT_SAMPLES) -> Inputs:
     """The inputs of the preset ``name`` with flat ``overrides`` (any key of its
     ``Scenario.override_keys()``) applied and validated; the keys the page has no input for
-    (t0, N1, N2, gravity) go to :attr:`Inputs.extra`.
+    (t0, phi_0, dphi_0, N1, N2, gravity) go to :attr:`Inputs.extra`; the engine is one that
+    has the floor if there is one (:func:`engine_for_floor`).
 
     Raises:
         ConfigError: an unknown preset or key (the message lists the allowed keys).
@@ -180,6 +181,7 @@ def inputs_from_overrides(name: str, overrides: Mapping[str, Any],
         raise InvalidParameterError(f"engine must be one of {', '.join(ENGINES)}, got {engine!r}")
     scenario = preset(name).scenario.with_overrides(dict(overrides))
     extra = {k: v for k, v in overrides.items() if k in EXTRA_KEYS}
+    engine = engine_for_floor(engine, scenario.floor is not None)
     return inputs_from_problem(name, scenario, engine, samples, extra)
 
 
