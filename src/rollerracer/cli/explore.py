@@ -18,7 +18,8 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         "explore",
         help=HELP,
         description="Serve a local web page (Panel on a Bokeh server, loopback address only) "
-        "with a preset picker, inputs for every parameter, the control, the initial state, "
+        "with a preset picker, inputs for every parameter (the physical ones, in SI, for toy), "
+        "the Coulomb floor (mu), the control, the initial state, "
         "t_end and the engine, plots of the path of P with the vehicle at a chosen time, "
         "v1, omega, lambda1, lambda2 and any further column of the run, the 'analyze' "
         "summary, and downloads of the configuration (TOML) and the trajectory (CSV). "
