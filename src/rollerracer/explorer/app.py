@@ -708,9 +708,11 @@ class Explorer(pn.viewable.Viewer):
         """The title says what was run (the scenario's provenance) and in which units."""
         units = ("SI units (m, kg, s, N)" if scenario.units == "SI" else
                  "Dimensionless (the paper's reduced units)")
-        self.title_pane.object = (
-            f"## Roller Racer explorer: {scenario.label}\nBizyaev, Borisov, Mamaev, *Regular "
-            f"and Chaotic Dynamics* 23 (2018) 983-994. {units}; angles in radians.")
+        text = (f"## Roller Racer explorer: {scenario.label}\nBizyaev, Borisov, Mamaev, "
+                f"*Regular and Chaotic Dynamics* 23 (2018) 983-994. {units}; angles in radians.")
+        if text == self.title_pane.object:
+            return  # an unchanged pane sends nothing to the browser
+        self.title_pane.object = text
         doc = self._doc
         if doc is not None and doc.session_context is not None:
             doc.title = f"Roller Racer explorer: {scenario.label}"
