@@ -245,6 +245,7 @@ class Explorer(pn.viewable.Viewer):
         self._shown: float | None = None  # the time at which the vehicle is drawn
         self._first = True
         self._summary_due = False
+        self._first_inputs = initial
         self._build_widgets(initial)
         self._build_figures()
         self._layout = self._build_layout()
@@ -264,11 +265,12 @@ class Explorer(pn.viewable.Viewer):
                                       value=inputs.preset, width=230,
                                       css_classes=["rr-preset"])
         self.description = pn.pane.Markdown("", width=480)
-        # Both sets of body inputs exist; the preset's kind shows one (_show_vehicle), and
-        # param_widgets is the set shown (its keys are those of problem.vehicle_keys).
+        # The reduced body inputs exist from the start, the physical ones from the first
+        # physical preset on (_physical_inputs: a page of the paper's presets stays as light
+        # as before); the preset's kind shows one set, and param_widgets is the set shown
+        # (its keys are those of problem.vehicle_keys).
         self.reduced_widgets = {k: _slider(k, 1.0, spec) for k, spec in PARAM_SLIDERS.items()}
-        self.physical_widgets = {k: _slider(k, 1.0, pb.slider_range(k, 1.0))
-                                 for k in PHYSICAL_KEYS}
+        self.physical_widgets: dict[str, Any] = {}
         self.param_widgets: dict[str, Any] = self.reduced_widgets
         self.mu = w.FloatInput(label="mu (Coulomb floor; empty: knife edges)", value=None,
                                width=230, css_classes=["rr-mu"])
@@ -315,8 +317,7 @@ class Explorer(pn.viewable.Viewer):
             callback=self._csv_file, filename="rollerracer-trajectory.csv",
             label="download trajectory (CSV)", color="primary", width=220)
 
-        watched = [*self.reduced_widgets.values(), *self.physical_widgets.values(),
-                   *self.harmonic_widgets.values(),
+        watched = [*self.reduced_widgets.values(), *self.harmonic_widgets.values(),
                    *self.fourier_widgets.values(), *self.initial_widgets.values(),
                    self.t_end, self.engine, self.samples]
         for widget in watched:
@@ -329,11 +330,7 @@ class Explorer(pn.viewable.Viewer):
         self.player.param.watch(self._on_time, "value")
         self._show_control_kind()
         self._extra_inputs = dict(inputs.extra)
-        self._loading = True
-        try:
-            self._set_inputs(inputs)
-        finally:
-            self._loading = False
+        self._controls: pn.Column | None = None  # the column of inputs (_build_layout)
 
     def _build_figures(self) -> None:
         self.source = ColumnDataSource(data={c: [] for c in pb.BASE_COLUMNS}, name="trajectory")
@@ -415,7 +412,6 @@ class Explorer(pn.viewable.Viewer):
         controls = pn.Column(
             pn.pane.Markdown("### Problem"), self.preset_select, self.description,
             pn.pane.Markdown("### Body"), *self.reduced_widgets.values(),
-            *self.physical_widgets.values(),
             pn.pane.Markdown("### Floor"), self.mu, self.mu_note,
             pn.pane.Markdown("### Control phi(t)"), self.kind,
             *self.harmonic_widgets.values(), *self.fourier_widgets.values(),
@@ -425,6 +421,12 @@ class Explorer(pn.viewable.Viewer):
             self.t_end, pn.Row(self.engine, self.samples),
             width=260,
         )  # fmt: skip
+        self._controls = controls
+        self._loading = True
+        try:
+            self._set_inputs(self._first_inputs)
+        finally:
+            self._loading = False
         panes = pn.Column(
             pn.Row(self.spinner, self.status),
             self.error_pane,
@@ -516,6 +518,8 @@ class Explorer(pn.viewable.Viewer):
             self.preset_select.value = inputs.preset
         physical = base.physical is not None
         keys = pb.vehicle_keys(base)
+        if physical:
+            self._physical_inputs()
         for group, shown in ((self.reduced_widgets, not physical),
                              (self.physical_widgets, physical)):
             for k, widget in group.items():
@@ -548,6 +552,20 @@ class Explorer(pn.viewable.Viewer):
         self.mu.disabled = not physical
         self.mu_note.object = "" if physical else (
             "A Coulomb floor needs a physical racer (masses and offsets): choose *toy*.")
+
+    def _physical_inputs(self) -> None:
+        """Create the physical body inputs (once) and put them below the reduced ones."""
+        if self.physical_widgets:
+            return
+        self.physical_widgets = {k: _slider(k, 1.0, pb.slider_range(k, 1.0))
+                                 for k in PHYSICAL_KEYS}
+        for widget in self.physical_widgets.values():
+            widget.visible = False
+            _respond_at_once(widget)
+            widget.param.watch(self._request, "value")
+        assert self._controls is not None
+        at = list(self._controls.objects).index(self.reduced_widgets["b2"]) + 1
+        self._controls[at:at] = list(self.physical_widgets.values())
 
     @staticmethod
     def _set(widget: Any, value: float, spec: tuple[float, float, float]) -> None:
