@@ -211,12 +211,21 @@ RESULT_KEYS = tuple(AnalysisResult.__dataclass_fields__)
 #: scenario's unit system: :meth:`AnalysisResult.units`)
 RESULT_DIMENSIONS: dict[str, str] = {
     "period": "time", "t_end": "time", "speed_gain_per_period": "speed",
-    "mean_acceleration": "acceleration", "mean_G1": "angular_acceleration", "k": "1",
+    "mean_acceleration": "acceleration", "mean_G1": "angular_acceleration",
+    "k": "acceleration",
     "turn_times": "time", "floquet_multiplier": "1", "v1_periodic_at_phase0": "speed",
     "v1_mean": "speed", "v1_min": "speed", "v1_max": "speed", "convergence_time": "time",
     "rotation_per_period": "angle", "translation_per_period": "length",
     "circle_radius": "length", "circle_centre": "length", "drift_per_period": "length",
     "reversal_times": "time", "motion_extent": "length",
+    # the hinge's energy at the operating point (rollerracer.analysis.energy)
+    "energy.duration": "time", "energy.work": "energy", "energy.dissipated": "energy",
+    "energy.kinetic_energy_gain": "energy", "energy.energy_balance_error": "energy",
+    "energy.positive_work": "energy", "energy.mean_power": "power",
+    "energy.mean_positive_power": "power", "energy.peak_torque": "torque",
+    "energy.rms_torque": "torque", "energy.mean_v1": "speed", "energy.skid_dissipated": "energy",
+    "energy.distance": "length", "energy.cost_of_transport": "energy_per_length",
+    "energy.positive_cost_of_transport": "energy_per_length", "energy.v1_start": "speed",
 }  # fmt: skip
 
 

@@ -31,7 +31,7 @@ from typing import Any
 import numpy as np
 
 from .._validate import finite_float
-from ..analysis.summary import AnalysisResult, analyze
+from ..analysis.summary import RESULT_DIMENSIONS, AnalysisResult, analyze
 from ..engines import engine_names
 from ..errors import InvalidParameterError
 from ..geometry import points
@@ -305,23 +305,8 @@ def column_label(traj: Trajectory, column: str, name: str | None = None) -> str:
     return text.strip()
 
 
-#: the dimension (:data:`rollerracer.units.DIMENSIONS`) of each number of the summary
-SUMMARY_DIMENSIONS: dict[str, str] = {
-    "period": "time", "t_end": "time", "speed_gain_per_period": "speed",
-    "mean_acceleration": "acceleration", "mean_G1": "angular_acceleration",
-    "k": "acceleration", "turn_times": "time", "floquet_multiplier": "1",
-    "v1_periodic_at_phase0": "speed", "v1_mean": "speed", "v1_min": "speed",
-    "v1_max": "speed", "convergence_time": "time", "rotation_per_period": "angle",
-    "translation_per_period": "length", "circle_radius": "length", "circle_centre": "length",
-    "drift_per_period": "length", "reversal_times": "time", "motion_extent": "length",
-    # the energy of one period (rollerracer.analysis.energy)
-    "energy.duration": "time", "energy.work": "energy", "energy.dissipated": "energy",
-    "energy.kinetic_energy_gain": "energy", "energy.energy_balance_error": "energy",
-    "energy.positive_work": "energy", "energy.mean_power": "power",
-    "energy.mean_positive_power": "power", "energy.peak_torque": "torque",
-    "energy.distance": "length", "energy.cost_of_transport": "energy_per_length",
-    "energy.positive_cost_of_transport": "energy_per_length", "energy.v1_start": "speed",
-}  # fmt: skip
+#: the dimension of each summary entry: the analysis's own table
+SUMMARY_DIMENSIONS: dict[str, str] = RESULT_DIMENSIONS
 
 
 def summary_unit(key: str, system: str) -> str:
