@@ -446,7 +446,8 @@ class Trajectory:
         """Scalar metadata: provenance, parameters, control (prefixed ``control_``), initial
         state (the first row, suffixed ``_0``), engine, tolerances and a units note.
 
-        Lists (Fourier coefficients) are given as JSON strings so every value is a scalar.
+        Lists (Fourier coefficients) and tables (a servo's reference) are given as JSON
+        strings so every value is a scalar (NetCDF attributes take no dicts).
         ``provenance`` comes from :attr:`info` (:meth:`with_provenance`), else says the run
         was not labelled.
         """
@@ -454,7 +455,7 @@ class Trajectory:
         meta: dict[str, Any] = {"provenance": UNLABELLED}
         meta.update(self.params.as_dict())
         for key, value in self.control.as_dict().items():
-            meta[f"control_{key}"] = json.dumps(value) if isinstance(value, list) else value
+            meta[f"control_{key}"] = json.dumps(value) if isinstance(value, list | dict) else value
         if len(self):
             for name in ("t", "v1", "psi", "x", "y", "phi", "dphi"):
                 meta[f"{name}_0"] = float(self[name][0])

@@ -12,6 +12,7 @@ from .common import (
     add_budget_options,
     add_friction_options,
     add_problem_options,
+    angle_initial,
     budget_options,
     format_number,
     friction_from_args,
@@ -131,7 +132,7 @@ def run(args: argparse.Namespace) -> int:
                 "of a prescribed hinge angle; a torque-driven hinge is one ODE run without them"
             )
         return _run_hinge(args, problem)
-    initial = {k: v for k, v in problem.initial.items() if k not in ("phi_0", "dphi_0")}
+    initial = angle_initial(problem)
     friction = friction_from_args(args)
     skidding = None
     if friction is not None:

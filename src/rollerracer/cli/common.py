@@ -16,6 +16,7 @@ __all__ = [
     "positive_float",
     "format_number",
     "problem_echo",
+    "angle_initial",
     "BUDGETS",
     "add_budget_options",
     "budget_options",
@@ -111,6 +112,15 @@ def problem_echo(problem: Preset) -> dict:
         "initial": dict(problem.initial),
         "t_end": problem.t_end,
     }
+
+
+def angle_initial(problem: Preset) -> dict[str, float]:
+    """The initial keywords of a prescribed-angle computation (v1_0, psi_0, x_0, y_0).
+
+    phi_0 and dphi_0 are dropped: a prescribed angle fixes phi and phi' at t = 0 (as in
+    ``simulate``), and the analyses of such a run (analyze, slip) take no hinge state.
+    """
+    return {k: v for k, v in problem.initial.items() if k not in ("phi_0", "dphi_0")}
 
 
 #: the gravity used for the normal loads when neither --normal-loads nor --gravity is given

@@ -11,6 +11,7 @@ from .common import (
     DEFAULT_GRAVITY,
     add_friction_options,
     add_problem_options,
+    angle_initial,
     format_number,
     positive_int,
     problem_echo,
@@ -79,7 +80,7 @@ def run(args: argparse.Namespace) -> int:
         loads,
         include_rolling_friction=args.rolling_friction,
         samples=args.samples,
-        **problem.initial,
+        **angle_initial(problem),  # a torque control is refused by the library
     )
     onset = report.onset
     if args.json:
@@ -151,5 +152,5 @@ def _continued(problem, mu, loads):
 
     friction = Coulomb(mu, normal_loads=tuple(loads))
     return continued_run(
-        problem.physical, problem.control, problem.t_end, friction, **problem.initial
+        problem.physical, problem.control, problem.t_end, friction, **angle_initial(problem)
     )
