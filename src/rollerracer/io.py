@@ -216,13 +216,46 @@ def check_writable(path: str | os.PathLike[str]) -> Path:
     """
     path = Path(path)
     folder = path.parent
-    if path.is_dir():
-        raise OutputError(f"cannot write {str(path)!r}: it is a folder")
-    if not folder.is_dir():
-        raise OutputError(f"cannot write {str(path)!r}: folder {str(folder)!r} does not exist")
+    try:
+        longest = os.pathconf(folder, "PC_NAME_MAX") if folder.is_dir() else _NAME_MAX
+    except (OSError, ValueError):
+        longest = _NAME_MAX
+    # the temporary file of atomic_path is named ".NAME.XXXXXXXX.tmp": it must fit too
+    if len(os.fsencode(path.name)) + _TMP_EXTRA > longest:
+        raise OutputError(
+            f"cannot write {_shown(path)}: its file name is too long ({len(path.name)} "
+            f"characters; at most {longest - _TMP_EXTRA} here)")
+    try:
+        if path.is_dir():
+            raise OutputError(f"cannot write {_shown(path)}: it is a folder")
+        if not folder.is_dir():
+            raise OutputError(f"cannot write {_shown(path)}: folder {_shown(folder)} does "
+                              "not exist")  # fmt: skip
+    except OSError as exc:  # e.g. a path too long for the system
+        if isinstance(exc, OutputError):
+            raise
+        raise OutputError(f"cannot write {_shown(path)}: {exc.strerror or exc}") from None
     if not os.access(folder, os.W_OK | os.X_OK):
-        raise OutputError(f"cannot write {str(path)!r}: folder {str(folder)!r} is not writable")
+        raise OutputError(f"cannot write {_shown(path)}: folder {_shown(folder)} is not "
+                          "writable")  # fmt: skip
     return path
+
+
+#: the longest file name assumed where the system does not say (most file systems)
+_NAME_MAX = 255
+#: characters the temporary name adds to the destination's: "." + "." + 8 random + ".tmp"
+_TMP_EXTRA = 14
+#: names longer than this are quoted shortened in messages
+_SHOWN_CHARACTERS = 80
+
+
+def _shown(path: str | os.PathLike[str]) -> str:
+    """``path`` quoted for a message; a long one shortened to its two ends."""
+    text = str(path)
+    if len(text) <= _SHOWN_CHARACTERS:
+        return repr(text)
+    half = _SHOWN_CHARACTERS // 2
+    return f"{text[:half]!r}...{text[-half:]!r}"
 
 
 def _umask() -> int:
@@ -246,7 +279,7 @@ def atomic_path(path: str | os.PathLike[str]) -> Iterator[Path]:
     try:
         fd, tmp_name = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
     except OSError as exc:
-        raise OutputError(f"cannot write {str(path)!r}: {exc.strerror or exc}") from None
+        raise OutputError(f"cannot write {_shown(path)}: {exc.strerror or exc}") from None
     os.close(fd)
     tmp = Path(tmp_name)
     try:
@@ -257,7 +290,7 @@ def atomic_path(path: str | os.PathLike[str]) -> Iterator[Path]:
         tmp.unlink(missing_ok=True)
         if isinstance(exc, OutputError):
             raise
-        raise OutputError(f"cannot write {str(path)!r}: {exc.strerror or exc}") from None
+        raise OutputError(f"cannot write {_shown(path)}: {exc.strerror or exc}") from None
     except BaseException:
         tmp.unlink(missing_ok=True)
         raise

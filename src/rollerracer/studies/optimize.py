@@ -45,6 +45,7 @@ from typing import Any
 
 import numpy as np
 
+from .._validate import finite_float
 from ..analysis.grid import grid_quantities
 from ..control import Fourier, Harmonic
 from ..errors import InvalidParameterError, RollerRacerError
@@ -52,10 +53,17 @@ from ..params import ReducedParams
 from .catalogue import quantity
 from .quantities import attractor_motion, hinge_energy
 
-__all__ = ["GaitResult", "optimize_gait", "OBJECTIVES", "gait_values"]
+__all__ = ["GaitResult", "optimize_gait", "OBJECTIVES", "gait_values", "MAX_HARMONICS",
+           "MAX_STARTS"]
 
 #: phases per period at which the constraints are imposed
 PHASES = 256
+#: the most harmonics of a gait (the constraints' PHASES phases would resolve up to 127): each
+#: SLSQP step in 2N + 1 coefficients evaluates 2 (2N + 1) gaits for its gradient, and one
+#: start of the fig3 problem took 6 s at N = 4, 11 s at N = 16 and 230 s at N = 32
+MAX_HARMONICS = 32
+#: the most starts of the local optimiser (each one a full SLSQP run from its own start)
+MAX_STARTS = 256
 _CHECK_PHASES = 8192
 OBJECTIVES = {
     "speed_gain": "speed gained per period without friction",
@@ -230,12 +238,32 @@ def optimize_gait(params: ReducedParams, omega: float, objective: str = "speed_g
             raise InvalidParameterError(f"{name} must be a finite number > 0, got {value!r}")
     if isinstance(harmonics, bool) or not isinstance(harmonics, int) or harmonics < 1:
         raise InvalidParameterError(f"harmonics must be an integer >= 1, got {harmonics!r}")
+    if harmonics > MAX_HARMONICS:
+        raise InvalidParameterError(
+            f"harmonics must be at most {MAX_HARMONICS} (the budget MAX_HARMONICS of the "
+            f"optimiser: its work grows fast with the coefficients), got {harmonics!r}")
     if isinstance(starts, bool) or not isinstance(starts, int) or starts < 1:
         raise InvalidParameterError(f"starts must be an integer >= 1, got {starts!r}")
+    if starts > MAX_STARTS:
+        raise InvalidParameterError(
+            f"starts must be at most {MAX_STARTS} (the budget MAX_STARTS, each start one "
+            f"SLSQP run), got {starts!r}")
     sign = 1.0 if params.c1 + params.c2 > 0 else -1.0
     if sign * (params.c1 + params.c2) < s1_min:
         raise InvalidParameterError(f"s1_min = {s1_min!r} is above |S1(0)| = "
                                     f"{abs(params.c1 + params.c2)!r}: no gait is feasible")
+    if a0 is not None:
+        a0 = finite_float("a0", a0)
+        if abs(a0) > phi_max:
+            raise InvalidParameterError(f"a0 = {a0!r} is beyond phi_max = {phi_max!r}: the "
+                                        "mean angle of a gait with |phi| <= phi_max")
+        # a gait with mean a0 takes the value a0 (intermediate values): S1 must allow it
+        s1 = params.c1 * math.cos(a0) + params.c2
+        if sign * s1 < s1_min:
+            raise InvalidParameterError(
+                f"a0 = {a0!r} gives S1 = {s1:.6g}, and a gait needs S1 of the sign of S1(0) "
+                f"with |S1| >= s1_min = {s1_min!r}: every gait of mean a0 takes the angle "
+                "a0, so none is feasible")
     count = [0]
 
     def values(X, n=harmonics):
