@@ -24,6 +24,8 @@ import dataclasses
 import json
 import math
 import os
+import re
+import signal
 import tempfile
 import tomllib
 from collections.abc import Callable, Iterable, Iterator, Mapping
@@ -125,9 +127,12 @@ def loads_config(text: str, where: str = "<string>") -> dict[str, Any]:
     """Parse and check a configuration given as TOML text (``where`` names it in errors)."""
     try:
         data = tomllib.loads(text)
+        return validate_config(data, where)
     except tomllib.TOMLDecodeError as exc:
         raise ConfigError(f"{where}: malformed TOML: {exc}") from None
-    return validate_config(data, where)
+    except RecursionError:  # the parser and the checks recurse into nested arrays and tables
+        raise ConfigError(f"{where}: nested too deeply (arrays or tables within one "
+                          "another beyond Python's recursion limit)") from None
 
 
 def _toml_value(key: str, value: Any) -> str:
@@ -200,11 +205,20 @@ def parse_set(items: Iterable[str]) -> dict[str, float]:
         key = key.strip()
         if not sep or not key:
             raise ConfigError(f"--set expects KEY=VALUE, got {item!r}")
-        try:
-            result[key] = float(value)
-        except ValueError:
-            raise ConfigError(f"--set {item!r}: value {value.strip()!r} is not a number") from None
+        text = value.strip(" \t")
+        if not (_DECIMAL.fullmatch(text) or _NON_FINITE.fullmatch(text)):
+            raise ConfigError(
+                f"--set {item!r}: value {text!r} is not a number in plain decimal notation "
+                "(digits 0-9, an optional sign, point and exponent, e.g. -1.5e-3; or inf, nan)")
+        result[key] = float(text)
     return result
+
+
+#: a number as --set takes it: ASCII digits, sign, point, exponent (no "1_000", no digits of
+#: other scripts, which float() would take)
+_DECIMAL = re.compile(r"[+-]?([0-9]+\.?[0-9]*|\.[0-9]+)([eE][+-]?[0-9]+)?", re.ASCII)
+#: inf and nan as float() reads them; whether a key takes them is its consumer's rule
+_NON_FINITE = re.compile(r"[+-]?(inf|infinity|nan)", re.ASCII | re.IGNORECASE)
 
 
 def check_writable(path: str | os.PathLike[str]) -> Path:
@@ -268,32 +282,49 @@ def _umask() -> int:
 def atomic_path(path: str | os.PathLike[str]) -> Iterator[Path]:
     """Yield a temporary path beside ``path``; on success rename it to ``path``.
 
-    On any exception the temporary file is removed and ``path`` is left untouched, so no partial
-    file is ever visible under the destination name.
+    On any exception, KeyboardInterrupt included, the temporary file is removed and ``path``
+    is left untouched, so no partial file is ever visible under the destination name and no
+    temporary is left behind.
 
     Raises:
         OutputError: the destination cannot be written (quotes the path), including an OSError
             raised while writing.
     """
     path = check_writable(path)
+    tmp: Path | None = None
     try:
-        fd, tmp_name = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    except OSError as exc:
-        raise OutputError(f"cannot write {_shown(path)}: {exc.strerror or exc}") from None
-    os.close(fd)
-    tmp = Path(tmp_name)
-    try:
+        # Ctrl-C is held back until the temporary has a name to remove
+        with _signals_held():
+            try:
+                fd, tmp_name = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp",
+                                                dir=path.parent)  # fmt: skip
+            except OSError as exc:
+                raise OutputError(f"cannot write {_shown(path)}: {exc.strerror or exc}") from None
+            tmp = Path(tmp_name)
+        os.close(fd)
         yield tmp
         os.chmod(tmp, 0o666 & ~_umask())
         os.replace(tmp, path)
-    except OSError as exc:
-        tmp.unlink(missing_ok=True)
-        if isinstance(exc, OutputError):
-            raise
-        raise OutputError(f"cannot write {_shown(path)}: {exc.strerror or exc}") from None
-    except BaseException:
-        tmp.unlink(missing_ok=True)
+    except BaseException as exc:
+        if tmp is not None:
+            tmp.unlink(missing_ok=True)
+        if isinstance(exc, OSError) and not isinstance(exc, OutputError):
+            raise OutputError(f"cannot write {_shown(path)}: {exc.strerror or exc}") from None
         raise
+
+
+@contextlib.contextmanager
+def _signals_held() -> Iterator[None]:
+    """Block SIGINT in this thread for the block (where the platform can): a Ctrl-C arrives
+    as KeyboardInterrupt when the block ends, not half-way through it."""
+    if not hasattr(signal, "pthread_sigmask"):
+        yield
+        return
+    previous = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
+    try:
+        yield
+    finally:
+        signal.pthread_sigmask(signal.SIG_SETMASK, previous)
 
 
 @contextlib.contextmanager

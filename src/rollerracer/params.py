@@ -15,6 +15,7 @@ quotes the offending value, e.g. ``"M must be > 0, got -1.0"``.
 from __future__ import annotations
 
 import dataclasses
+import math
 from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any
@@ -197,24 +198,37 @@ class PhysicalParams:
         M = m1 + m2, delta = c1 a2 m2 - c2 a1 m1, eps = m1 a1 - c1 m2 (I1, I2 central).
 
         Raises:
-            InvalidParameterError: the resulting J1 is not positive.
+            InvalidParameterError: the resulting J1 is not positive, or a reduced value
+                leaves floating point (the message names it and quotes the most extreme
+                physical value).
         """
         m1, m2, a1, a2, c1, c2 = self.m1, self.m2, self.a1, self.a2, self.c1, self.c2
-        k1 = self.kappa1 / self.h1**2 if self.h1 is not None else 0.0
-        k2 = self.kappa2 / self.h2**2 if self.h2 is not None else 0.0
-        return ReducedParams(
-            J1=self.I1 + self.I2 + m1 * a1**2 + m2 * (a2**2 + c1**2 - c2**2),
-            J2=self.I2 + m2 * (a2**2 - c2**2),
-            M=m1 + m2,
-            c1=c1,
-            c2=c2,
-            delta=c1 * a2 * m2 - c2 * a1 * m1,
-            eps=m1 * a1 - c1 * m2,
-            k1=k1,
-            k2=k2,
-            b1=self.b1,
-            b2=self.b2,
-        )
+        formulas = {
+            "J1": lambda: self.I1 + self.I2 + m1 * a1**2 + m2 * (a2**2 + c1**2 - c2**2),
+            "J2": lambda: self.I2 + m2 * (a2**2 - c2**2),
+            "M": lambda: m1 + m2,
+            "delta": lambda: c1 * a2 * m2 - c2 * a1 * m1,
+            "eps": lambda: m1 * a1 - c1 * m2,
+            "k1": lambda: self.kappa1 / self.h1**2 if self.h1 is not None and self.kappa1 else 0.0,
+            "k2": lambda: self.kappa2 / self.h2**2 if self.h2 is not None and self.kappa2 else 0.0,
+        }
+        values = {}
+        for name, formula in formulas.items():
+            try:
+                values[name] = formula()  # Python floats: ** overflows with an error
+            except (OverflowError, ZeroDivisionError):
+                values[name] = math.nan
+            if not math.isfinite(values[name]):
+                raise InvalidParameterError(
+                    f"the physical parameters give a reduced {name} beyond floating point "
+                    f"(overflow or division by an underflowed h**2): {self._extreme()}")
+        return ReducedParams(c1=c1, c2=c2, b1=self.b1, b2=self.b2, **values)
+
+    def _extreme(self) -> str:
+        """The field farthest from 1 in magnitude, as ``name = value`` (for messages)."""
+        fields = {k: v for k, v in self.as_dict().items() if isinstance(v, float) and v != 0}
+        name = max(fields, key=lambda k: abs(math.log10(abs(fields[k]))))
+        return f"{name} = {fields[name]!r}"
 
     def as_dict(self) -> dict[str, float | None]:
         """The fields as a plain dict, in declaration order (``formal`` only when True)."""

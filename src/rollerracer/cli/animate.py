@@ -50,13 +50,14 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 def run(args: argparse.Namespace) -> int:
     """Resolve the problem, check the output, simulate and animate."""
-    from ..plotting.animate import _check_output, animate
+    from ..plotting.animate import animate, check_request
     from ..plotting.figures import parameter_line
     from ..presets import provenance
     from ..simulation import simulate
 
     problem = resolve_problem(args)
-    _check_output(args.out)  # unknown type, unwritable folder, missing ffmpeg: fail first
+    # unknown type, unwritable folder, missing ffmpeg, a budget: fail before the run
+    check_request(args.out, args.fps, args.duration, args.size)
     frames = max(2, round(args.fps * args.duration))
     traj = simulate(problem.params, problem.control, problem.t_end, **problem.initial,
                     samples=max(2001, SAMPLES_PER_FRAME * frames))  # fmt: skip

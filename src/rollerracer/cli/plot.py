@@ -51,6 +51,8 @@ def _limits(text: str) -> tuple[float, float]:
         raise argparse.ArgumentTypeError(f"expected LOW,HIGH (two numbers), got {text!r}") from None
     if not (math.isfinite(low) and math.isfinite(high) and low < high):
         raise argparse.ArgumentTypeError(f"expected finite LOW < HIGH, got {text!r}")
+    if not math.isfinite(high - low):  # matplotlib's ticks overflow on such an axis
+        raise argparse.ArgumentTypeError(f"the span HIGH - LOW must be finite, got {text!r}")
     return low, high
 
 

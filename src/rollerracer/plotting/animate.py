@@ -41,9 +41,14 @@ if TYPE_CHECKING:
 
 __all__ = [
     "SUFFIXES",
+    "MAX_SIZE_PX",
+    "MAX_FRAMES",
+    "MAX_GIF_PIXELS",
     "VideoBackendError",
     "AnimationResult",
     "frame_times",
+    "frame_count",
+    "check_request",
     "animate",
     "shared_palette",
     "to_palette",
@@ -64,6 +69,14 @@ FOLLOW_MARGIN = 0.5
 MAX_TRAIL_POINTS = 20_000
 #: Size of a frame in inches: the pixel size sets the dpi, so text scales with the frame.
 FRAME_INCHES = 4.8
+#: The largest width and height of a frame in pixels (the drawing canvas of 4096 x 4096 takes
+#: 64 MiB; a frame of 100000 pixels would take 40 GB).
+MAX_SIZE_PX = 4096
+#: The most frames of an animation (about 1.9 hours at 15 fps).
+MAX_FRAMES = 100_000
+#: The most pixels of all the frames of a GIF together: they are held in memory (one byte
+#: each) until the file is written.
+MAX_GIF_PIXELS = 2_000_000_000
 #: Colours of the shared GIF palette (a GIF allows 256).
 GIF_COLOURS = 256
 #: Fractions of the frames after which a plain progress line is written (no terminal).
@@ -86,12 +99,45 @@ class AnimationResult:
 
 def frame_times(traj: Trajectory, fps: int = DEFAULT_FPS, duration: float = DEFAULT_DURATION):
     """The times of the frames: ``round(fps * duration)`` evenly spaced over the run."""
+    return np.linspace(float(traj.t[0]), float(traj.t[-1]), frame_count(fps, duration))
+
+
+def frame_count(fps: int = DEFAULT_FPS, duration: float = DEFAULT_DURATION) -> int:
+    """``max(2, round(fps * duration))``, within :data:`MAX_FRAMES`."""
     if isinstance(fps, bool) or not isinstance(fps, (int, np.integer)) or fps < 1:
         raise InvalidParameterError(f"fps must be an integer >= 1, got {fps!r}")
     if not (np.isfinite(duration) and duration > 0):
         raise InvalidParameterError(f"duration must be a number > 0, got {duration!r}")
-    count = max(2, int(round(fps * duration)))
-    return np.linspace(float(traj.t[0]), float(traj.t[-1]), count)
+    frames = float(fps) * float(duration)  # a float: it may overflow to inf, not raise
+    if not frames < MAX_FRAMES + 0.5:  # round(frames) <= MAX_FRAMES, inf included
+        raise InvalidParameterError(
+            f"fps x duration = {fps} x {duration!r} is {frames:.10g} frames, more than the "
+            f"budget MAX_FRAMES = {MAX_FRAMES}; give fewer frames per second or a shorter "
+            "duration")
+    return max(2, int(round(frames)))
+
+
+def check_request(out: str | Path, fps: int = DEFAULT_FPS,
+                  duration: float = DEFAULT_DURATION, size_px: int = 480) -> str:
+    """Refuse, before any run, what :func:`animate` would refuse; return the file type.
+
+    Raises:
+        InvalidParameterError: bad fps, duration or size_px, or more than a budget
+            (:data:`MAX_SIZE_PX`, :data:`MAX_FRAMES`, :data:`MAX_GIF_PIXELS`).
+        OutputError, VideoBackendError: as :func:`animate`.
+    """
+    if isinstance(size_px, bool) or not isinstance(size_px, (int, np.integer)) or \
+            not 1 <= size_px <= MAX_SIZE_PX:
+        raise InvalidParameterError(f"size_px must be an integer from 1 to MAX_SIZE_PX = "
+                                    f"{MAX_SIZE_PX} (pixels), got {size_px!r}")  # fmt: skip
+    count = frame_count(fps, duration)
+    suffix = _check_output(Path(out))
+    if suffix == ".gif" and count * size_px**2 > MAX_GIF_PIXELS:
+        raise InvalidParameterError(
+            f"{count} frames of {size_px} x {size_px} pixels are {count * size_px**2:.3g} "
+            f"pixels, more than the budget MAX_GIF_PIXELS = {MAX_GIF_PIXELS:.3g} that a GIF "
+            "holds in memory; give fewer or smaller frames, or write .mp4")
+    return suffix
 
 
 def _check_output(path: Path) -> str:
@@ -197,14 +243,15 @@ def animate(
     Raises:
         OutputError: unknown suffix or the file cannot be written.
         VideoBackendError: MP4 asked for without imageio-ffmpeg installed.
-        InvalidParameterError: bad fps or duration.
+        InvalidParameterError: bad fps, duration or size_px, or more than a budget
+            (:data:`MAX_SIZE_PX`, :data:`MAX_FRAMES`, :data:`MAX_GIF_PIXELS`).
     """
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.figure import Figure
 
 
     out = Path(out)
-    suffix = _check_output(out)
+    suffix = check_request(out, fps, duration, size_px)
     times = frame_times(traj, fps, duration)
     p = traj.params
     b1 = p.b1 if p.b1 > 0 else 0.3 * p.c1
