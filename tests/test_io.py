@@ -190,3 +190,94 @@ def test_dumps_config_refuses_what_it_cannot_write(config, fragment):
 
     with pytest.raises(ConfigError, match=fragment.replace("(", r"\(")):
         dumps_config(config)
+
+
+# --- found by the hostile fuzz of the CLI (issue 18) ------------------------------------------
+def test_keyboard_interrupt_inside_a_netcdf_write_leaves_no_temporary(tmp_path, monkeypatch):
+    """Ctrl-C while xarray writes (a partial file on disk): the temporary is removed."""
+    import xarray as xr
+
+    import rollerracer as rr
+    from rollerracer.presets import preset
+
+    fig3 = preset("fig3")
+    run = rr.simulate(fig3.params, fig3.control, 1.0, samples=5)
+
+    def interrupted(self, path, *args, **kwargs):
+        with open(path, "wb") as fh:
+            fh.write(b"CDF\x01 partial")
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(xr.Dataset, "to_netcdf", interrupted)
+    with pytest.raises(KeyboardInterrupt):
+        run.to_netcdf(tmp_path / "x.nc")
+    assert os.listdir(tmp_path) == []
+
+
+@pytest.mark.skipif(not hasattr(__import__("signal"), "pthread_sigmask"), reason="no sigmask")
+def test_ctrl_c_as_the_temporary_is_created_leaves_nothing(tmp_path, monkeypatch):
+    """SIGINT delivered the moment mkstemp has made the file (before its name is returned):
+    held until the name is known, then KeyboardInterrupt, and the file is removed."""
+    import signal
+    import tempfile
+
+    real = tempfile.mkstemp
+
+    def mkstemp_then_ctrl_c(*args, **kwargs):
+        result = real(*args, **kwargs)
+        os.kill(os.getpid(), signal.SIGINT)  # pending while held, else raised right here
+        return result
+
+    monkeypatch.setattr(tempfile, "mkstemp", mkstemp_then_ctrl_c)
+    with pytest.raises(KeyboardInterrupt):
+        atomic_write(tmp_path / "x.nc", lambda p: p.write_text("never"))
+    assert os.listdir(tmp_path) == []
+
+
+@pytest.mark.parametrize("value", ["1_000e-3", "1_0", "\u0660.\u0665", "\uff11", "0x10", "1e",
+                                   ".", "1.5.2", "\u00b2", "\u0967"])
+def test_parse_set_takes_plain_decimal_notation_only(value):
+    """float() reads '1_000e-3', Arabic-Indic and full-width digits; --set does not."""
+    with pytest.raises(ConfigError) as info:
+        parse_set([f"alpha={value}"])
+    assert repr(value) in str(info.value) and "plain decimal" in str(info.value)
+
+
+@pytest.mark.parametrize(("text", "value"), [("-1.5e-3", -1.5e-3), ("+2", 2.0), ("1.", 1.0),
+                                             (".5", 0.5), ("1E3", 1000.0), (" 7 ", 7.0)])
+def test_parse_set_reads_plain_decimals(text, value):
+    assert parse_set([f"alpha={text}"]) == {"alpha": value}
+
+
+@pytest.mark.parametrize("text", ["inf", "-inf", "Infinity", "nan"])
+def test_parse_set_leaves_inf_and_nan_to_the_consumer(text):
+    """A servo's torque_limit may be inf: whether a key takes it is decided where it is used."""
+    import math
+
+    (parsed,) = parse_set([f"torque_limit={text}"]).values()
+    assert math.isnan(parsed) if text == "nan" else math.isinf(parsed)
+
+
+@pytest.mark.parametrize("text", ["x = " + "[" * 1000 + "]" * 1000,
+                                  "a = " + "{b = " * 400 + "1" + "}" * 400])
+def test_config_nested_too_deeply(tmp_path, text):
+    from rollerracer.io import loads_config
+
+    with pytest.raises(ConfigError, match="nested too deeply"):
+        loads_config(text)
+    with pytest.raises(ConfigError, match="deep.toml.*nested too deeply"):
+        load_config(_write(tmp_path, text, "deep.toml"))
+
+
+def test_a_file_name_too_long_for_the_temporary_is_refused_quoted_short(tmp_path):
+    """The temporary '.NAME.XXXXXXXX.tmp' is 14 bytes longer than NAME: a 242-byte name does
+    not fit a 255-byte limit; a 241-byte one does."""
+    limit = os.pathconf(tmp_path, "PC_NAME_MAX")
+    fits = "a" * (limit - 14 - 4) + ".csv"
+    atomic_write(tmp_path / fits, lambda p: p.write_text("ok"))
+    assert os.listdir(tmp_path) == [fits]
+    with pytest.raises(OutputError) as info:
+        check_writable(tmp_path / ("b" + fits))
+    message = str(info.value)
+    assert "too long" in message and f"{len(fits) + 1} characters" in message
+    assert len(message) < 200 + len(str(tmp_path))  # quoted shortened

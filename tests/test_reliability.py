@@ -383,3 +383,126 @@ def test_period_budget_of_the_periodic_engine_and_of_analyze():
     with pytest.raises(RollerRacerError) as info:
         analyze(FIG3.params, FIG3.control, 50.0, max_work=1000)
     assert "max_work=1000" in str(info.value)
+
+
+# --- the hostile fuzz of the CLI (issue 18): each case runs or refuses in one line ------------
+LONG_NAME = "n" * 300  # longer than any file system's 255 bytes of a name
+
+
+@pytest.mark.parametrize(("argv", "fragments"), [
+    # slip on a torque preset: its phi_0/dphi_0 reached slip_report (TypeError); the library
+    # refuses a torque control
+    (["slip", "--preset", "torque_fig9", "--mu", "0.5", "--normal-loads", "15", "15"],
+     ["prescribed hinge angle", "HarmonicTorque"]),
+    # optimize: a0 beyond --phi-max or not finite (IndexError on an empty harmonic scan)
+    (["optimize", "--a0", "2"], ["a0 = 2.0", "phi_max = 1.0"]),
+    (["optimize", "--a0", "nan"], ["a0", "nan"]),
+    # optimize: unbounded jobs, refused up front with the budget named
+    (["optimize", "--harmonics", "1000000"], ["MAX_HARMONICS", "1000000"]),
+    (["optimize", "--starts", "1000000"], ["MAX_STARTS", "1000000"]),
+    # matplotlib overflowed computing the ticks of an axis of infinite span
+    (["plot", "--ylim=-1e308,1e308", "--out", "{tmp}/p.png"], ["span", "-1e308,1e308"]),
+    (["plot", "--xlim=-1e308,1e308", "--out", "{tmp}/p.png"], ["span", "-1e308,1e308"]),
+    # MemoryError in the renderer of a 100000 x 100000 frame
+    (["animate", "--size", "100000", "--out", "{tmp}/a.gif"], ["100000", "MAX_SIZE_PX"]),
+    (["animate", "--duration", "1e308", "--out", "{tmp}/a.gif"], ["inf", "MAX_FRAMES"]),
+    # OverflowError in PhysicalParams.reduced(): a1**2
+    (["simulate", "--preset", "toy", "--set", "a1=-1e300"], ["J1", "a1 = -1e+300"]),
+    # OSError 'File name too long' from the first stat of the output
+    (["plot", "--out", f"{{tmp}}/{LONG_NAME}.png"], ["too long", "304 characters"]),
+    (["animate", "--out", f"{{tmp}}/{LONG_NAME}.gif"], ["too long", "304 characters"]),
+    (["simulate", "--out", f"{{tmp}}/{LONG_NAME}.csv"], ["too long", "304 characters"]),
+    # float() read these as numbers
+    (["simulate", "--set", "alpha=1_000e-3"], ["'1_000e-3'", "plain decimal"]),
+    (["simulate", "--set", "alpha=\u0660.\u0665"], ["'\u0660.\u0665'", "plain decimal"]),
+    (["simulate", "--set", "alpha=\uff11"], ["'\uff11'", "plain decimal"]),
+])  # fmt: skip
+def test_fuzz_findings_are_refused_in_one_line(capsys, tmp_path, argv, fragments):
+    argv = [a.replace("{tmp}", str(tmp_path)) for a in argv]
+    with wall_clock(GUARD_SECONDS, GUARD_CPU_SECONDS):
+        code, _, err = run(capsys, *argv)
+    assert_one_line_error(code, err, *fragments)
+    assert len(err) < 400  # a long file name is quoted shortened
+    assert list(tmp_path.iterdir()) == []  # nothing written, no temporary left
+
+
+@pytest.mark.parametrize("initial", [["--set", "phi_0=0.1"], ["--set", "dphi_0=-2"],
+                                     ["--set", "phi_0=0.1", "--set", "dphi_0=3"]])
+def test_slip_takes_the_initial_state_keys_of_the_angle_presets(capsys, initial):
+    """phi_0/dphi_0 were passed on to slip_report (TypeError); with a prescribed angle they
+    are fixed by the control, as in simulate: the report equals the one without them."""
+    base = ["slip", "--mu", "0.5", "--normal-loads", "15", "15", "--t-end", "3", "--json"]
+    code, out, err = run(capsys, *base)
+    assert code == 0, err
+    code, out_set, err = run(capsys, *base, *initial)
+    assert code == 0, err
+    import json
+
+    strip = ("initial", "provenance")  # the echo of the problem names the --set items
+    without = {k: v for k, v in json.loads(out).items() if k not in strip}
+    assert {k: v for k, v in json.loads(out_set).items() if k not in strip} == without
+
+
+def test_servo_run_writes_netcdf_with_its_reference_as_json(capsys, tmp_path):
+    """The servo's reference (a table) went to NetCDF as a dict attribute (TypeError)."""
+    import json
+
+    import xarray as xr
+
+    out = tmp_path / "s.nc"
+    code, _, err = run(capsys, "simulate", "--preset", "servo_fig3", "--t-end", "1",
+                       "--samples", "11", "--out", out)  # fmt: skip
+    assert code == 0, err
+    with xr.open_dataset(out, engine="scipy") as ds:
+        reference = json.loads(ds.attrs["control_reference"])
+    # independent route: the preset's own reference control
+    assert reference == preset("servo_fig3").control.reference.as_dict()
+
+
+def test_config_nested_too_deeply_is_a_config_error(capsys, tmp_path):
+    """A 1000-deep nested array raised RecursionError in the TOML parser."""
+    path = tmp_path / "deep.toml"
+    path.write_text("t_end = " + "[" * 1000 + "]" * 1000 + "\n", encoding="utf-8")
+    code, _, err = run(capsys, "simulate", "--config", path)
+    assert_one_line_error(code, err, "nested too deeply", "deep.toml")
+
+
+def test_physical_overflow_is_named_and_a_zero_kappa_needs_no_division():
+    from rollerracer.errors import InvalidParameterError
+
+    toy = preset("toy").physical
+    with pytest.raises(InvalidParameterError) as info:
+        rr.PhysicalParams(**{**toy.as_dict(), "a1": -1e300}).reduced()
+    assert "a1 = -1e+300" in str(info.value)
+    # h1**2 underflows to 0: with kappa1 = 0 the rolling friction k1 = kappa1/h1**2 is 0
+    # exactly, with kappa1 > 0 it is beyond floating point
+    tiny = {**toy.as_dict(), "h1": 1e-300}
+    assert rr.PhysicalParams(**{**tiny, "kappa1": 0.0}).reduced().k1 == 0.0
+    with pytest.raises(InvalidParameterError) as info:
+        rr.PhysicalParams(**{**tiny, "kappa1": 0.5}).reduced()
+    assert "k1" in str(info.value) and "h1 = 1e-300" in str(info.value)
+
+
+def test_optimize_refuses_a_mean_angle_where_s1_is_infeasible():
+    """A gait of mean a0 takes the angle a0 (it is continuous): on fig5 (S1 = 2 cos + 2)
+    S1(3.1) = 2 (1 + cos 3.1) = 0.0017 < s1_min = 0.1, so no gait is feasible."""
+    from rollerracer.errors import InvalidParameterError
+    from rollerracer.studies.optimize import optimize_gait
+
+    with pytest.raises(InvalidParameterError) as info:
+        optimize_gait(FIG5, 1.0, harmonics=1, starts=1, phi_max=3.14, a0=3.1)
+    assert "a0 = 3.1" in str(info.value) and "s1_min = 0.1" in str(info.value)
+
+
+@pytest.mark.parametrize(("fps", "duration", "size", "fragment"), [
+    (15, 1e308, 480, "MAX_FRAMES"), (10**6, 1.0, 480, "MAX_FRAMES"),
+    (15, 10.0, 0, "MAX_SIZE_PX"), (15, 10.0, 4097, "MAX_SIZE_PX"), (15, 10.0, True, "True"),
+    (15, 10.0, 4096, "MAX_GIF_PIXELS"),  # 150 frames of 4096**2 = 2.5e9 pixels
+])  # fmt: skip
+def test_animation_budgets_refuse_before_drawing(tmp_path, fps, duration, size, fragment):
+    from rollerracer.errors import InvalidParameterError
+    from rollerracer.plotting.animate import check_request
+
+    with pytest.raises(InvalidParameterError) as info:
+        check_request(tmp_path / "a.gif", fps, duration, size)
+    assert fragment in str(info.value)
