@@ -9,7 +9,9 @@ cleanly, each call under a wall-clock guard so that a hang fails the test instea
 
 from __future__ import annotations
 
+import contextlib
 import math
+import os
 import signal
 from contextlib import contextmanager
 
@@ -23,7 +25,7 @@ import rollerracer as rr
 from rollerracer.control import Fourier, Harmonic
 from rollerracer.errors import RollerRacerError, SingularControlError
 from rollerracer.model import Model
-from rollerracer.presets import preset
+from rollerracer.presets import preset, preset_names
 
 FIG5 = preset("fig5").params  # c1 = c2 = 2: S1 = 2 cos(phi) + 2 vanishes only at phi = pi
 
@@ -506,3 +508,131 @@ def test_animation_budgets_refuse_before_drawing(tmp_path, fps, duration, size, 
     with pytest.raises(InvalidParameterError) as info:
         check_request(tmp_path / "a.gif", fps, duration, size)
     assert fragment in str(info.value)
+
+
+# --- every command, drawn options with edge values (the thorough fuzz) ---------------------------
+#: option values that are not ordinary: numbers at the edges, non-numbers, other scripts' digits
+TEXT_EDGES = ["0", "-0.0", "1e-300", "-1", "1e300", "-1e300", "1e8", "nan", "inf", "-inf", "abc",
+              "", "1_0", "\u0660.\u0665", "n" * 300]
+HINGE_PRESETS = ("servo_fig3", "torque_fig9")
+
+
+def _opt(name, ordinary, flag=False):
+    """[] (option absent), [name=ordinary] or [name=edge]; a flag is absent or present."""
+    if flag:
+        return st.sampled_from([[], [name]])
+    value = st.one_of(ordinary.map(str), st.sampled_from(TEXT_EDGES))
+    return st.one_of(st.just([]), value.map(lambda v: [f"{name}={v}"]))
+
+
+def _argv(command, *options):
+    return st.tuples(*options).map(lambda parts: [command, *(a for p in parts for a in p)])
+
+
+_small = st.floats(0.05, 3.0).map(lambda v: f"{v:.3g}")
+_set_items = st.lists(st.tuples(st.sampled_from(["alpha", "Omega", "beta", "k1", "J2", "c2",
+                                                 "v1_0", "phi_0", "a1", "kp", "bias"]),
+                                st.one_of(_small, st.sampled_from(TEXT_EDGES))),
+                      max_size=2).map(lambda items: [f"--set={k}={v}" for k, v in items])
+_presets = st.sampled_from([*preset_names(), *HINGE_PRESETS, "nope"])
+_t_end = st.one_of(_small, st.sampled_from(TEXT_EDGES)).map(lambda v: [f"--t-end={v}"])
+_problem = (_opt("--preset", _presets), _set_items, _t_end)
+_outs = {  # file names, ordinary and not, per command ({tmp}: a fresh folder per case)
+    "simulate": ["x.csv", "x.nc", "x.txt", "missing/x.csv", "n" * 300 + ".csv"],
+    "plot": ["p.png", "p.svg", "p.txt", "n" * 300 + ".png"],
+    "animate": ["a.gif", "a.mp4", "a.avi", "n" * 300 + ".gif"],
+    "optimize": ["best.toml", "missing/best.toml"],
+}
+
+
+def _out(command):
+    return st.sampled_from(_outs[command]).map(lambda name: [f"--out={{tmp}}/{name}"])
+
+
+COMMAND_CASES = st.one_of(
+    _argv("presets", _opt("--json", None, flag=True)),
+    _argv("equations", _opt("--form", st.sampled_from(["text", "latex", "python"]))),
+    _argv("simulate", *_problem, _opt("--engine", st.sampled_from(["auto", "ode", "periodic"])),
+          _opt("--samples", st.integers(2, 200)), _opt("--rtol", st.sampled_from([1e-6, 1e-8])),
+          _opt("--mu", st.floats(0.0, 1.0)), st.one_of(st.just([]), _out("simulate"))),
+    _argv("analyze", *_problem, _opt("--json", None, flag=True),
+          _opt("--max-periods", st.integers(1, 500))),
+    _argv("slip", *_problem, st.one_of(st.floats(0.05, 1.0), st.sampled_from(TEXT_EDGES)).map(
+              lambda v: [f"--mu={v}"]),
+          st.sampled_from([[], ["--normal-loads", "1", "1"], ["--normal-loads", "1"],
+                           ["--normal-loads", "1e300", "-1"]])),
+    _argv("plot", *_problem,
+          _opt("--quantity", st.sampled_from(["v1", "omega,lambda1", "trajectory", "torque",
+                                              "energy", "bogus"])),
+          _opt("--samples", st.integers(2, 300)), _opt("--t-start", _small),
+          _opt("--t-stop", _small), _opt("--xlim", st.sampled_from(["-1,1", "0,1e-320"])),
+          _opt("--ylim", st.sampled_from(["-1e307,1e307", "1,-1", "1,2,3"])),
+          _opt("--aspect", st.sampled_from(["equal", "auto"])), _out("plot")),
+    _argv("animate", *_problem, _opt("--fps", st.integers(1, 4)),
+          _opt("--duration", st.floats(0.3, 1.0)), _opt("--size", st.integers(64, 96)),
+          st.just(["--quiet"]), _out("animate")),
+    _argv("optimize", _opt("--preset", st.sampled_from(["fig3", "fig4a", "toy", "nope"])),
+          _set_items, _opt("--objective", st.sampled_from(["speed_gain", "attractor_speed"])),
+          st.one_of(st.integers(1, 2), st.sampled_from(TEXT_EDGES)).map(
+              lambda v: [f"--harmonics={v}"]),
+          st.one_of(st.integers(1, 2), st.sampled_from(TEXT_EDGES)).map(
+              lambda v: [f"--starts={v}"]),
+          _opt("--phi-max", st.floats(0.2, 1.0)), _opt("--s1-min", st.floats(0.05, 0.5)),
+          _opt("--dphi-max", st.floats(0.2, 2.0)), _opt("--a0", st.floats(-0.3, 0.3)),
+          _opt("--seed", st.integers(0, 10)), st.one_of(st.just([]), _out("optimize"))),
+    _argv("explore", _opt("--port", st.integers(0, 70000)), _opt("--preset", _presets),
+          _opt("--engine", st.sampled_from(["periodic", "ode", "auto", "warp"])),
+          st.just(["--no-browser"])),
+    _argv("reproduce", _opt("--format", st.sampled_from(["png", "svg,pdf", "bmp", ","])),
+          _opt("--jobs", st.integers(0, 3)),
+          _opt("--search", st.sampled_from(["quick", "full", "none", "all"])),
+          st.just(["--out={tmp}/figures", "--quiet"])),
+)
+
+
+class _Server:
+    """Stands for the Bokeh server of ``explore``: bound to nothing, returns at once."""
+
+    port = 5006
+    io_loop = type("Loop", (), {"start": lambda self: None,
+                                "add_callback": lambda self, *a: None})()
+
+    def start(self):
+        pass
+
+    def stop(self):
+        pass
+
+
+def _reproduce_checks_only(out_dir, *, formats, search, jobs, **options):
+    """Stands for ``reproduce`` (hours of work): its own checks of the choices, then a result
+    of nothing computed."""
+    from types import SimpleNamespace
+
+    from rollerracer.paper.reproduction import _check_choices
+
+    _check_choices(formats, None, search, jobs)
+    return SimpleNamespace(comparisons=[], agreed=0, checks=False, files=[], out_dir=out_dir,
+                           computed=[], skipped=[], report_md=None)
+
+
+@pytest.mark.slow
+@settings(max_examples=400, **{**FUZZ, "derandomize": False})
+@given(argv=COMMAND_CASES)
+def test_every_command_exits_0_or_2_with_one_line_thoroughly(capsys, monkeypatch, argv):
+    """Every command but sweep and map (their own file) with drawn options, small cases, one
+    after another: exit 0, or exit 2 with one line. ``explore`` and ``reproduce`` run up to
+    the call that would serve or compute for hours (a stand-in there: see above)."""
+    import tempfile
+
+    import rollerracer.paper
+    with contextlib.suppress(ImportError):
+        import rollerracer.explorer.server as server
+
+        monkeypatch.setattr(server.pn, "serve", lambda *a, **k: _Server())
+    monkeypatch.setattr(rollerracer.paper, "reproduce", _reproduce_checks_only)
+    with tempfile.TemporaryDirectory() as tmp:
+        case = [a.replace("{tmp}", tmp) for a in argv]
+        _assert_cli_exits_cleanly(capsys, case)
+        leftovers = [f for f in os.listdir(tmp) if f.endswith(".tmp")]
+        assert not leftovers, leftovers
