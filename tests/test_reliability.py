@@ -525,6 +525,12 @@ def _opt(name, ordinary, flag=False):
     return st.one_of(st.just([]), value.map(lambda v: [f"{name}={v}"]))
 
 
+def _given(name, ordinary):
+    """[name=ordinary] or [name=edge]: an option always given (its default is a long job)."""
+    return st.one_of(ordinary.map(str), st.sampled_from(TEXT_EDGES)).map(
+        lambda v: [f"{name}={v}"])
+
+
 def _argv(command, *options):
     return st.tuples(*options).map(lambda parts: [command, *(a for p in parts for a in p)])
 
@@ -568,8 +574,8 @@ COMMAND_CASES = st.one_of(
           _opt("--t-stop", _small), _opt("--xlim", st.sampled_from(["-1,1", "0,1e-320"])),
           _opt("--ylim", st.sampled_from(["-1e307,1e307", "1,-1", "1,2,3"])),
           _opt("--aspect", st.sampled_from(["equal", "auto"])), _out("plot")),
-    _argv("animate", *_problem, _opt("--fps", st.integers(1, 4)),
-          _opt("--duration", st.floats(0.3, 1.0)), _opt("--size", st.integers(64, 96)),
+    _argv("animate", *_problem, _given("--fps", st.integers(1, 4)),
+          _given("--duration", st.floats(0.3, 1.0)), _given("--size", st.integers(64, 96)),
           st.just(["--quiet"]), _out("animate")),
     _argv("optimize", _opt("--preset", st.sampled_from(["fig3", "fig4a", "toy", "nope"])),
           _set_items, _opt("--objective", st.sampled_from(["speed_gain", "attractor_speed"])),
