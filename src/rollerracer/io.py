@@ -23,6 +23,8 @@ import contextlib
 import dataclasses
 import math
 import os
+import re
+import signal
 import tempfile
 import tomllib
 from collections.abc import Callable, Iterable, Iterator, Mapping
@@ -105,9 +107,12 @@ def loads_config(text: str, where: str = "<string>") -> dict[str, Any]:
     """Parse and check a configuration given as TOML text (``where`` names it in errors)."""
     try:
         data = tomllib.loads(text)
+        return validate_config(data, where)
     except tomllib.TOMLDecodeError as exc:
         raise ConfigError(f"{where}: malformed TOML: {exc}") from None
-    return validate_config(data, where)
+    except RecursionError:  # the parser and the checks recurse into nested arrays and tables
+        raise ConfigError(f"{where}: nested too deeply (arrays or tables within one "
+                          "another beyond Python's recursion limit)") from None
 
 
 def _plain(key: str, value: Any) -> Any:
@@ -185,11 +190,20 @@ def parse_set(items: Iterable[str]) -> dict[str, float]:
         key = key.strip()
         if not sep or not key:
             raise ConfigError(f"--set expects KEY=VALUE, got {item!r}")
-        try:
-            result[key] = float(value)
-        except ValueError:
-            raise ConfigError(f"--set {item!r}: value {value.strip()!r} is not a number") from None
+        text = value.strip(" \t")
+        if not (_DECIMAL.fullmatch(text) or _NON_FINITE.fullmatch(text)):
+            raise ConfigError(
+                f"--set {item!r}: value {text!r} is not a number in plain decimal notation "
+                "(digits 0-9, an optional sign, point and exponent, e.g. -1.5e-3; or inf, nan)")
+        result[key] = float(text)
     return result
+
+
+#: a number as --set takes it: ASCII digits, sign, point, exponent (no "1_000", no digits of
+#: other scripts, which float() would take)
+_DECIMAL = re.compile(r"[+-]?([0-9]+\.?[0-9]*|\.[0-9]+)([eE][+-]?[0-9]+)?", re.ASCII)
+#: inf and nan as float() reads them; whether a key takes them is its consumer's rule
+_NON_FINITE = re.compile(r"[+-]?(inf|infinity|nan)", re.ASCII | re.IGNORECASE)
 
 
 def check_writable(path: str | os.PathLike[str]) -> Path:
@@ -201,13 +215,46 @@ def check_writable(path: str | os.PathLike[str]) -> Path:
     """
     path = Path(path)
     folder = path.parent
-    if path.is_dir():
-        raise OutputError(f"cannot write {str(path)!r}: it is a folder")
-    if not folder.is_dir():
-        raise OutputError(f"cannot write {str(path)!r}: folder {str(folder)!r} does not exist")
+    try:
+        longest = os.pathconf(folder, "PC_NAME_MAX") if folder.is_dir() else _NAME_MAX
+    except (OSError, ValueError):
+        longest = _NAME_MAX
+    # the temporary file of atomic_path is named ".NAME.XXXXXXXX.tmp": it must fit too
+    if len(os.fsencode(path.name)) + _TMP_EXTRA > longest:
+        raise OutputError(
+            f"cannot write {_shown(path)}: its file name is too long ({len(path.name)} "
+            f"characters; at most {longest - _TMP_EXTRA} here)")
+    try:
+        if path.is_dir():
+            raise OutputError(f"cannot write {_shown(path)}: it is a folder")
+        if not folder.is_dir():
+            raise OutputError(f"cannot write {_shown(path)}: folder {_shown(folder)} does "
+                              "not exist")  # fmt: skip
+    except OSError as exc:  # e.g. a path too long for the system
+        if isinstance(exc, OutputError):
+            raise
+        raise OutputError(f"cannot write {_shown(path)}: {exc.strerror or exc}") from None
     if not os.access(folder, os.W_OK | os.X_OK):
-        raise OutputError(f"cannot write {str(path)!r}: folder {str(folder)!r} is not writable")
+        raise OutputError(f"cannot write {_shown(path)}: folder {_shown(folder)} is not "
+                          "writable")  # fmt: skip
     return path
+
+
+#: the longest file name assumed where the system does not say (most file systems)
+_NAME_MAX = 255
+#: characters the temporary name adds to the destination's: "." + "." + 8 random + ".tmp"
+_TMP_EXTRA = 14
+#: names longer than this are quoted shortened in messages
+_SHOWN_CHARACTERS = 80
+
+
+def _shown(path: str | os.PathLike[str]) -> str:
+    """``path`` quoted for a message; a long one shortened to its two ends."""
+    text = str(path)
+    if len(text) <= _SHOWN_CHARACTERS:
+        return repr(text)
+    half = _SHOWN_CHARACTERS // 2
+    return f"{text[:half]!r}...{text[-half:]!r}"
 
 
 def _umask() -> int:
@@ -220,32 +267,49 @@ def _umask() -> int:
 def atomic_path(path: str | os.PathLike[str]) -> Iterator[Path]:
     """Yield a temporary path beside ``path``; on success rename it to ``path``.
 
-    On any exception the temporary file is removed and ``path`` is left untouched, so no partial
-    file is ever visible under the destination name.
+    On any exception, KeyboardInterrupt included, the temporary file is removed and ``path``
+    is left untouched, so no partial file is ever visible under the destination name and no
+    temporary is left behind.
 
     Raises:
         OutputError: the destination cannot be written (quotes the path), including an OSError
             raised while writing.
     """
     path = check_writable(path)
+    tmp: Path | None = None
     try:
-        fd, tmp_name = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    except OSError as exc:
-        raise OutputError(f"cannot write {str(path)!r}: {exc.strerror or exc}") from None
-    os.close(fd)
-    tmp = Path(tmp_name)
-    try:
+        # Ctrl-C is held back until the temporary has a name to remove
+        with _signals_held():
+            try:
+                fd, tmp_name = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp",
+                                                dir=path.parent)  # fmt: skip
+            except OSError as exc:
+                raise OutputError(f"cannot write {_shown(path)}: {exc.strerror or exc}") from None
+            tmp = Path(tmp_name)
+        os.close(fd)
         yield tmp
         os.chmod(tmp, 0o666 & ~_umask())
         os.replace(tmp, path)
-    except OSError as exc:
-        tmp.unlink(missing_ok=True)
-        if isinstance(exc, OutputError):
-            raise
-        raise OutputError(f"cannot write {str(path)!r}: {exc.strerror or exc}") from None
-    except BaseException:
-        tmp.unlink(missing_ok=True)
+    except BaseException as exc:
+        if tmp is not None:
+            tmp.unlink(missing_ok=True)
+        if isinstance(exc, OSError) and not isinstance(exc, OutputError):
+            raise OutputError(f"cannot write {_shown(path)}: {exc.strerror or exc}") from None
         raise
+
+
+@contextlib.contextmanager
+def _signals_held() -> Iterator[None]:
+    """Block SIGINT in this thread for the block (where the platform can): a Ctrl-C arrives
+    as KeyboardInterrupt when the block ends, not half-way through it."""
+    if not hasattr(signal, "pthread_sigmask"):
+        yield
+        return
+    previous = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
+    try:
+        yield
+    finally:
+        signal.pthread_sigmask(signal.SIG_SETMASK, previous)
 
 
 @contextlib.contextmanager
