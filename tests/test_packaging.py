@@ -58,11 +58,15 @@ def test_public_names(name):
 def test_readme_python_example_runs(tmp_path, monkeypatch, capsys):
     text = (ROOT / "README.md").read_text(encoding="utf-8")
     example = re.search(r"```python\n(.*?)```", text, re.S)
-    assert example is not None and "rr.simulate(p.params, p.control, p.t_end, **p.initial)" in (
-        example.group(1)
-    )
+    assert example is not None and "rr.simulate(s)" in example.group(1)
     monkeypatch.chdir(tmp_path)
-    exec(compile(example.group(1), "README.md", "exec"), {})
-    t_end, x_end = capsys.readouterr().out.splitlines()[-1].split()
-    assert float(t_end) == rollerracer.preset("fig5").t_end and float(x_end) != 0.0
+    names: dict = {}
+    exec(compile(example.group(1), "README.md", "exec"), names)
+    lines = capsys.readouterr().out.splitlines()
+    # the two labels the comments of the example promise
+    assert lines[0] == "preset fig5 dimensionless"
+    assert lines[1] == "custom, from fig5 with k1=0.1, k2=0.1, b1=1, b2=1, t_end=200"
     assert (tmp_path / "fig5.csv").is_file()
+    again = rollerracer.Scenario.load(tmp_path / "toy-on-a-floor.toml")
+    assert again == names["toy"] and names["run"].column_units("v1") == "m/s"
+    assert names["more"].t[0] == 200.0 and names["more"].t[-1] == 400.0

@@ -157,6 +157,11 @@ class Preset:
         config = validate_config(config, where)
         texts = {k: config[k] for k in ("name", "figure", "source", "description") if k in config}
         scenario = self.scenario.with_config(config, where)
+        if scenario.provenance.base is None and self.scenario.provenance.base is not None:
+            # no longer the preset's problem: its figure and citation do not describe it
+            texts = {"figure": "none (custom)", "source": f"custom ({where})",
+                     "description": "a custom scenario", **texts}
+            texts.setdefault("name", scenario.name if scenario.name != self.name else "custom")
         return dataclasses.replace(self, **texts, scenario=scenario)
 
     def as_config(self) -> dict[str, Any]:

@@ -436,7 +436,12 @@ def _vehicle_from(config: Mapping[str, Any], base: Scenario | None,
     table = dict(config["physical" if physical else "params"])
     units = table.pop(UNITS_KEY, None)
     cls = PhysicalParams if physical else ReducedParams
-    old = base.vehicle.as_dict() if base is not None and isinstance(base.vehicle, cls) else {}
+    if base is None:
+        old = {}
+    elif isinstance(base.vehicle, cls):
+        old = base.vehicle.as_dict()
+    else:  # reduced values over a physical racer: they start from its reduced parameters
+        old = base.params.as_dict() if cls is ReducedParams else {}
     old = {k: v for k, v in old.items() if k != "formal"}
     vehicle = cls.from_mapping({**old, **table})
     if units is None:

@@ -27,11 +27,14 @@ def test_json_has_every_key_and_matches_the_library(capsys, name):
     code, out, err = run(capsys, "analyze", "--preset", name, "--json")
     assert code == 0, err
     data = json.loads(out)
-    assert set(RESULT_KEYS) | {"preset", "provenance"} == set(data)
+    assert set(RESULT_KEYS) | {"preset", "provenance", "units"} == set(data)
     assert data["provenance"] == f"preset {name}"
     assert data["preset"] == name
     p = rr.preset(name)
-    expected = analyze(p.params, p.control, p.t_end, **p.initial).to_dict()
+    expected = analyze(p.scenario).to_dict()
+    # the units of the scenario's system: SI for the physical toy, "1" for the paper's
+    assert data["unit_system"] == p.scenario.units
+    assert data["units"]["v1_mean"] == ("m/s" if name == "toy" else "1")
     for key in RESULT_KEYS:
         if isinstance(expected[key], float):
             assert data[key] == pytest.approx(expected[key], rel=1e-12, abs=1e-15)

@@ -62,10 +62,14 @@ def test_a_budget_the_engine_does_not_have_is_refused(capsys, options, fragments
     assert_one_line_error(code, err, *fragments)
 
 
-def test_a_skidding_run_has_no_step_budget_option(capsys):
+def test_a_skidding_run_takes_the_step_budget(capsys):
+    """The skidding engine shares the one step budget of the driver (it had none before)."""
     code, _, err = run(capsys, "simulate", "--preset", "toy", "--t-end", "1", "--mu", "0.3",
                        "--max-steps", 1000)
-    assert_one_line_error(code, err, "no engine can run this problem", "max_steps")
+    assert code == 0 and err == ""
+    code, _, err = run(capsys, "simulate", "--preset", "toy", "--t-end", "1", "--mu", "0.3",
+                       "--max-steps", 3)
+    assert_one_line_error(code, err, "max_steps", "--max-steps")
 
 
 def test_a_torque_driven_analysis_refuses_the_period_map_budgets(capsys):

@@ -84,7 +84,8 @@ def test_fourier_keys_turn_a_harmonic_base_into_a_series():
 def test_every_numeric_analyze_key_is_in_the_catalogue():
     from rollerracer.analysis.summary import RESULT_KEYS
 
-    inputs = {"initial", "params", "control", "motion_basis"}  # echoes of the input and text
+    # echoes of the input, a text and the unit system
+    inputs = {"initial", "params", "control", "motion_basis", "unit_system"}
     missing = [k for k in RESULT_KEYS
                if k not in inputs and k != "energy" and k not in quantity_names()]
     assert not missing

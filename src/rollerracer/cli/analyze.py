@@ -12,13 +12,13 @@ from .common import (
     add_budget_options,
     add_friction_options,
     add_problem_options,
-    angle_initial,
     budget_options,
     format_number,
     friction_from_args,
     positive_int,
     problem_echo,
     resolve_problem,
+    with_floor,
 )
 
 HELP = "asymptotic theory of one problem: speed-up, periodic attractor, planar motion, turns"
@@ -132,24 +132,23 @@ def run(args: argparse.Namespace) -> int:
                 "of a prescribed hinge angle; a torque-driven hinge is one ODE run without them"
             )
         return _run_hinge(args, problem)
-    initial = angle_initial(problem)
-    friction = friction_from_args(args)
-    # with --mu the hinge's energy is taken at the terminal speed on that floor, from the
-    # same stick/slip run as the speed law
-    floor = {} if friction is None else {"floor": friction, "floor_periods": args.periods}
-    params = problem.params if friction is None else problem.simulation_params
-    result = analyze(params, problem.control, problem.t_end, **initial, **budgets, **floor)
+    # with --mu (or a config's [floor]) the hinge's energy is taken at the terminal speed on
+    # that floor, from the same stick/slip run as the speed law
+    problem = with_floor(problem, args)
+    result = analyze(problem.scenario, **budgets, floor_periods=args.periods)
     data = result.to_dict()
-    skidding = None if friction is None else data["energy"].pop("speed_law")
+    skidding = None if problem.scenario.floor is None else data["energy"].pop("speed_law")
     provenance = problem_echo(problem)["provenance"]
+    units = result.units()
     if args.json:
         extra = {} if skidding is None else {"skidding": skidding}
-        print(json.dumps({"preset": problem.name, "provenance": provenance, **data, **extra},
-                         allow_nan=False))  # fmt: skip
+        print(json.dumps({"preset": problem.name, "provenance": provenance, **data, **extra,
+                          "units": units}, allow_nan=False))  # fmt: skip
         return 0
     notes = result.notes()
-    print(f"preset: {problem.name} ({problem.figure}); problem: {provenance}")
-    skip = {"params", "control", "initial", "motion_basis", "energy"}
+    print(f"preset: {problem.name} ({problem.figure}); problem: {provenance}; "
+          f"units: {result.unit_system}")
+    skip = {"params", "control", "initial", "motion_basis", "energy", "unit_system"}
     width = max(len(k) for k in data)
     for key, value in data.items():
         if key in skip:
@@ -164,6 +163,8 @@ def run(args: argparse.Namespace) -> int:
         if key == "motion":
             text = f"{value}: {result.motion_basis}"
         note = notes.get(key)
+        unit = units.get(key, "1")
+        text += "" if unit == "1" or not isinstance(value, int | float | list) else f" {unit}"
         print(f"{key:<{width}}  {text}" + (f"   [{note}]" if note else ""))
     for key in ("params", "control", "initial"):
         items = " ".join(f"{k}={v if isinstance(v, (str, list)) else format_number(v)}"
@@ -174,9 +175,9 @@ def run(args: argparse.Namespace) -> int:
 
         energy = dict(data["energy"])
         print(f"operating point: {energy.pop('operating_point')}")
-        units = energy_units(problem.physical is not None)
-        print(f"energy units: torque {units['torque']}, power {units['power']}, work "
-              f"{units['work']}, speed {units['speed']}")
+        energy_unit = energy_units(result.unit_system)
+        print(f"energy units: torque {energy_unit['torque']}, power {energy_unit['power']}, "
+              f"work {energy_unit['work']}, speed {energy_unit['speed']}")
         _print_table(energy, "energy.")
     if skidding is not None:
         print(f"skidding (mu = {format_number(skidding['mu'])}, {skidding['periods']} periods):")

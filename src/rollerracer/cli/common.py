@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import math
+from pathlib import Path
 
 from ..errors import InvalidParameterError, RollerRacerError
 from ..io import load_config, parse_set
@@ -12,6 +13,7 @@ from ..presets import Preset, preset, preset_names, provenance
 __all__ = [
     "add_problem_options",
     "resolve_problem",
+    "with_floor",
     "positive_int",
     "positive_float",
     "format_number",
@@ -48,8 +50,11 @@ def add_problem_options(parser: argparse.ArgumentParser) -> None:
     group.add_argument(
         "--set", metavar="KEY=VALUE", action="append", default=[], dest="set_items",
         help="change one value, e.g. --set alpha=1.5 --set k1=0.1 (repeatable); keys: the "
-        "parameters J1 J2 M c1 c2 delta eps k1 k2 b1 b2, the control alpha Omega beta, the "
-        "initial state v1_0 psi_0 x_0 y_0, and t_end",
+        "parameters J1 J2 M c1 c2 delta eps k1 k2 b1 b2 (a physical preset such as toy: m1 m2 "
+        "a1 a2 c1 c2 I1 I2 b1 b2 h1 h2 kappa1 kappa2, in SI units), the control's own keys "
+        "(alpha Omega beta for the harmonic gait; kp kd torque_limit for a servo ...), the "
+        "initial state v1_0 psi_0 x_0 y_0 (phi_0 dphi_0 for a torque-driven hinge), the "
+        "horizon t0 t_end and the floor mu N1 N2 gravity",
     )  # fmt: skip
     group.add_argument(
         "--t-end", metavar="T", type=float, default=None,
@@ -66,7 +71,7 @@ def resolve_problem(args: argparse.Namespace) -> Preset:
     """
     problem = preset(args.preset)
     if getattr(args, "config", None):
-        problem = problem.with_config(load_config(args.config))
+        problem = problem.with_config(load_config(args.config), Path(args.config).name)
     if getattr(args, "set_items", None):
         problem = problem.with_overrides(parse_set(args.set_items))
     t_end = getattr(args, "t_end", None)
@@ -109,14 +114,33 @@ def format_number(value: float) -> str:
 
 
 def problem_echo(problem: Preset) -> dict:
-    """The problem as JSON-ready data: provenance label, parameters, control, initial state."""
-    return {
+    """The problem as JSON-ready data: provenance label, unit system, parameters (and the
+    physical ones when given), control, initial state, horizon, floor."""
+    scenario = problem.scenario
+    echo = {
         "provenance": provenance(problem),
+        "unit_system": scenario.units,
         "params": problem.params.as_dict(),
         "control": problem.control.as_dict(),
         "initial": dict(problem.initial),
         "t_end": problem.t_end,
     }
+    if scenario.physical is not None:
+        echo["physical"] = {k: v for k, v in scenario.physical.as_dict().items() if k != "formal"}
+    if scenario.t0:
+        echo["t0"] = scenario.t0
+    if scenario.floor is not None:
+        echo["floor"] = scenario.floor.as_dict()
+    return echo
+
+
+def with_floor(problem: Preset, args: argparse.Namespace) -> Preset:
+    """The problem on the floor of ``--mu`` (and ``--normal-loads``/``--gravity``) when given;
+    otherwise as it is (a config's ``[floor]`` table stays)."""
+    friction = friction_from_args(args)
+    if friction is None:
+        return problem
+    return problem.with_scenario(problem.scenario.replace(floor=friction))
 
 
 def angle_initial(problem: Preset) -> dict[str, float]:

@@ -10,7 +10,13 @@ import numpy as np
 
 from ..errors import InvalidParameterError, OutputError
 from ..io import check_writable
-from .common import add_problem_options, positive_int, resolve_problem
+from .common import (
+    add_friction_options,
+    add_problem_options,
+    positive_int,
+    resolve_problem,
+    with_floor,
+)
 
 HELP = ("plot v1, omega, lambda1, lambda2, the hinge torque, power or energy (against t) or the "
         "trajectory of P for one run")
@@ -121,6 +127,10 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         "--out fig9-k02.png",
     )
     add_problem_options(parser)
+    floor = parser.add_argument_group(
+        "floor", "With --mu the run skids on a Coulomb floor (the skidding engine; needs a "
+        "physical preset such as toy or a config with [physical])")
+    add_friction_options(floor)
     group = parser.add_argument_group("plot")
     group.add_argument(
         "--quantity", metavar="Q[,Q]", default="v1",
@@ -172,7 +182,7 @@ def run(args: argparse.Namespace) -> int:
             f"use {', '.join(SUFFIXES)}"
         )
     check_writable(args.out)
-    problem = resolve_problem(args)
+    problem = with_floor(resolve_problem(args), args)
     window = _window(problem, args.t_start, args.t_stop)
 
     import textwrap
@@ -192,8 +202,8 @@ def run(args: argparse.Namespace) -> int:
                          trajectory and args.earlier)  # fmt: skip
     if "torque_speed" in quantities:
         times = period_times(problem.control.period, window[1], args.samples)
-    traj = simulate(problem.params, problem.control, window[1], **problem.initial,
-                    t_eval=times, engine="auto")  # fmt: skip
+    scenario = problem.scenario.replace(t_end=window[1])
+    traj = simulate(scenario, t_eval=times, engine="auto")  # the floor's skidding if --mu
     n = len(quantities)
     fig = Figure(figsize=(6.4, 3.2 * n if not trajectory else 3.2 * n + 2),
                  dpi=figures.STYLE["dpi"], layout="constrained")  # fmt: skip
@@ -210,7 +220,7 @@ def run(args: argparse.Namespace) -> int:
             from ..analysis.energy import energy_units, per_period_energy
 
             figures.plot_torque_speed(per_period_energy(traj, t_range=window), ax,
-                                      units=energy_units(problem.physical is not None))
+                                      units=energy_units(traj.units))
         elif name in hinge_plots.HINGE_QUANTITIES:
             getattr(hinge_plots, f"plot_{name}")(traj, ax, t_range=window)
         else:

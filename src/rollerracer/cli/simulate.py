@@ -17,10 +17,10 @@ from .common import (
     add_problem_options,
     budget_options,
     format_number,
-    friction_from_args,
     positive_float,
     positive_int,
     resolve_problem,
+    with_floor,
 )
 
 HELP = "integrate one run and write the trajectory (CSV or NetCDF) or print a summary"
@@ -85,10 +85,13 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.set_defaults(func=run)
 
 
+def _unit(text: str) -> str:
+    return "" if text == "1" else f" {text}"
+
+
 def run(args: argparse.Namespace) -> int:
     """Resolve the problem, check the output path, integrate, write or summarise."""
-    problem = resolve_problem(args)
-    friction = friction_from_args(args)
+    problem = with_floor(resolve_problem(args), args)
     if args.out is not None:
         if args.out.suffix.lower() not in SUFFIXES:
             suffix = args.out.suffix or "(none)"
@@ -100,13 +103,9 @@ def run(args: argparse.Namespace) -> int:
     from ..simulation import simulate
 
     traj = simulate(
-        problem.simulation_params,
-        problem.control,
-        problem.t_end,
-        **problem.initial,
+        problem.scenario,
         samples=args.samples,
         engine=args.engine,
-        friction=friction,
         **{
             name: value
             for name, value in (("rtol", args.rtol), ("atol", args.atol), ("method", args.method))
@@ -115,12 +114,13 @@ def run(args: argparse.Namespace) -> int:
         **budget_options(args),
     )
     if args.out is not None:
-        traj.with_provenance(problem).save(args.out)
+        traj.save(args.out)  # labelled by simulate: provenance and unit system
         print(f"wrote {len(traj.t)} rows x {len(traj.columns)} columns to {args.out}")
         return 0
 
     fmt = format_number
-    print(f"preset:  {problem.name} ({problem.figure}); problem: {provenance(problem)}")
+    print(f"preset:  {problem.name} ({problem.figure}); problem: {provenance(problem)}; "
+          f"units: {traj.units}")
     print("params:  " + " ".join(f"{k}={fmt(v)}" for k, v in problem.params.as_dict().items()))
     control = problem.control.as_dict()
     print(
@@ -133,10 +133,9 @@ def run(args: argparse.Namespace) -> int:
         f"t_end:   {fmt(problem.t_end)}  samples={len(traj.t)}  engine={traj.engine}  "
         f"method={traj.method}  rtol={traj.rtol:g}  atol={traj.atol:g}  nfev={traj.nfev}"
     )
-    print(
-        f"final:   v1={fmt(traj.v1[-1])}  psi={fmt(traj.psi[-1])}  x={fmt(traj.x[-1])}  "
-        f"y={fmt(traj.y[-1])}"
-    )
+    print("final:   " + "  ".join(
+        f"{name}={fmt(traj[name][-1])}" + _unit(traj.column_units(name))
+        for name in ("v1", "psi", "x", "y")))
     if traj.slip1 is not None:
         info = traj.info
         first = (

@@ -37,16 +37,13 @@ from __future__ import annotations
 import abc
 import dataclasses
 from collections.abc import Mapping
-from typing import TYPE_CHECKING, Any, ClassVar
+from typing import Any, ClassVar
 
 import numpy as np
 from numpy.typing import ArrayLike
 
 from .._validate import check_keys
 from ..errors import ConfigError
-
-if TYPE_CHECKING:
-    from .fourier import Fourier
 
 __all__ = [
     "ControlBase",
@@ -169,8 +166,9 @@ class AngleControl(ControlBase):
 class PeriodicControl(AngleControl):
     """An angle control that repeats with its ``period`` (the paper's setting)."""
 
-    def fourier(self) -> Fourier | None:
-        """Its exact finite Fourier series (None if it has none)."""
+    def fourier(self) -> PeriodicControl | None:
+        """Its exact finite Fourier series, a :class:`~.periodic.Fourier` (None if it has
+        none)."""
         return None
 
 
@@ -254,7 +252,7 @@ def is_torque_control(control: Any) -> bool:
     return hasattr(control, "torque") and not is_angle_control(control)
 
 
-def as_fourier(control: Any) -> Fourier | None:
+def as_fourier(control: Any) -> PeriodicControl | None:
     """The exact Fourier series of a periodic angle control (None if it has none)."""
     if isinstance(control, PeriodicControl):
         return control.fourier()

@@ -16,7 +16,9 @@ from .base import (
     AngleControl,
     TorqueControl,
     check_control_table,
+    control_class,
     control_from_mapping,
+    control_kinds,
     is_angle_control,
     register_control,
 )
@@ -79,7 +81,14 @@ class Servo(TorqueControl):
                 f"{prefix}a servo needs a [control.reference] table holding an angle control, "
                 f"got {reference!r}"
             )
-        check_control_table(reference, f"{where} [control.reference]".strip(), angle_only=True)
+        kind = reference.get("kind", "harmonic")
+        if not issubclass(control_class(kind, where), AngleControl):
+            angle = [k for k in control_kinds() if issubclass(control_class(k), AngleControl)]
+            raise ConfigError(
+                f"{prefix}[control.reference] must be an angle control, got kind {kind!r}; "
+                f"allowed kinds: {', '.join(angle)}"
+            )
+        check_control_table(reference, f"{where} [control.reference]".strip())
         kwargs = {k: v for k, v in data.items() if k not in ("kind", "reference")}
         return cls(reference=control_from_mapping(reference, where), **kwargs)
 

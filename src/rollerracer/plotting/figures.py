@@ -90,6 +90,13 @@ def _axes(ax: Axes | None, square: bool = False) -> Axes:
     return new
 
 
+def unit_label(label: str, traj: Trajectory, column: str) -> str:
+    """``label`` with the unit of ``column`` in the run's unit system: "$v_1$ [m/s]" for a
+    physical (SI) run, the label alone where the unit is "1" (the paper's numbers)."""
+    text = traj.column_units(column) if hasattr(traj, "column_units") else "1"
+    return label if text == "1" else f"{label} [{text}]"
+
+
 def _finish(ax: Axes, xlabel: str, ylabel: str, title: str | None) -> Axes:
     ax.set_xlabel(xlabel)
     ax.set_ylabel(ylabel)
@@ -128,7 +135,8 @@ def plot_quantity(
     keep = (t >= lo) & (t <= hi)
     ax.plot(t[keep], values[keep], **style)
     ax.set_xlim(lo, hi)
-    return _finish(ax, r"$t$", QUANTITIES[name], title)
+    return _finish(ax, unit_label(r"$t$", traj, "t"), unit_label(QUANTITIES[name], traj, name),
+                   title)
 
 
 def plot_v1(traj: Trajectory, ax: Axes | None = None, **kwargs: Any) -> Axes:
@@ -160,7 +168,8 @@ def plot_multipliers(traj: Trajectory, ax: Axes | None = None, *, title: str | N
     ax.plot(traj.t, traj.lambda2, **STYLE["lambda2"], label=QUANTITIES["lambda2"])
     ax.set_xlim(float(traj.t[0]), float(traj.t[-1]))
     ax.legend(loc="best", fontsize=8, framealpha=0.85, ncols=2)
-    return _finish(ax, r"$t$", r"$\lambda_1,\ \lambda_2$", title)
+    return _finish(ax, unit_label(r"$t$", traj, "t"),
+                   unit_label(r"$\lambda_1,\ \lambda_2$", traj, "lambda1"), title)
 
 
 # --- turning ----------------------------------------------------------------------------
@@ -248,7 +257,7 @@ def plot_trajectory(
         repeat = "colours repeat every third leg" if len(turns) >= len(colors) else None
         ax.legend(loc="best", fontsize=7, frameon=True, framealpha=0.8, title=repeat,
                   title_fontsize=7)  # fmt: skip
-    return _finish(ax, r"$x$", r"$y$", title)
+    return _finish(ax, unit_label(r"$x$", traj, "x"), unit_label(r"$y$", traj, "y"), title)
 
 
 # --- the paper's panels -----------------------------------------------------------------

@@ -10,6 +10,8 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from .figures import unit_label
+
 if TYPE_CHECKING:
     from matplotlib.axes import Axes
 
@@ -35,9 +37,9 @@ def _window(traj, t_range):
     return (t >= lo) & (t <= hi), lo, hi
 
 
-def _finish(ax, ylabel, title, lo, hi):
+def _finish(ax, ylabel, title, lo, hi, traj=None):
     ax.set_xlim(lo, hi)
-    ax.set_xlabel(r"$t$")
+    ax.set_xlabel(unit_label(r"$t$", traj, "t") if traj is not None else r"$t$")
     ax.set_ylabel(ylabel)
     ax.axhline(0.0, color="0.6", lw=0.6)
     if title:
@@ -51,7 +53,7 @@ def plot_torque(traj: Trajectory, ax: Axes | None = None, *, title: str | None =
     ax = _axes(ax)
     keep, lo, hi = _window(traj, t_range)
     ax.plot(traj.t[keep], traj["torque"][keep], **{"color": "C0", "lw": 1.0, **line})
-    return _finish(ax, r"$\tau$", title, lo, hi)
+    return _finish(ax, unit_label(r"$\tau$", traj, "torque"), title, lo, hi, traj)
 
 
 def plot_power(traj: Trajectory, ax: Axes | None = None, *, title: str | None = None,
@@ -60,7 +62,7 @@ def plot_power(traj: Trajectory, ax: Axes | None = None, *, title: str | None = 
     ax = _axes(ax)
     keep, lo, hi = _window(traj, t_range)
     ax.plot(traj.t[keep], traj["power"][keep], **{"color": "C3", "lw": 1.0, **line})
-    return _finish(ax, r"$P = \tau\varphi'$", title, lo, hi)
+    return _finish(ax, unit_label(r"$P = \tau\varphi'$", traj, "power"), title, lo, hi, traj)
 
 
 def plot_energy(traj: Trajectory, ax: Axes | None = None, *, title: str | None = None,
@@ -77,7 +79,7 @@ def plot_energy(traj: Trajectory, ax: Axes | None = None, *, title: str | None =
     ax.plot(t, lost, color="C3", lw=1.0, label=r"dissipated $\int 2R\,dt$")
     ax.plot(t, gain, color="C2", lw=1.0, label=r"$T - T_0$")
     ax.legend(fontsize=8, loc="best")
-    return _finish(ax, "energy", title, lo, hi)
+    return _finish(ax, unit_label("energy", traj, "work"), title, lo, hi, traj)
 
 
 def plot_beyond_the_paper(gaits, servo, ideal, fig=None):

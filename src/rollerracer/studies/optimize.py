@@ -117,15 +117,15 @@ class GaitResult:
             f"({100 * rel:.3g} %).")
 
     def as_config(self, base) -> dict[str, Any]:
-        """A configuration (``simulate --config``) of the base problem with the best gait."""
+        """A configuration (``simulate --config``) of the base problem with the best gait: the
+        base scenario's exact table ([physical] and [floor] included) with the gait."""
+        scenario = base.scenario.replace(control=self.control)
         return {
+            **scenario.as_config(),
             "name": f"{base.name}-best-{self.objective}",
             "description": f"best Fourier gait for {OBJECTIVES[self.objective]} "
-                           f"(value {self.value:.8g}; best harmonic {self.harmonic_value:.8g})",
-            "t_end": base.t_end,
-            "params": base.params.as_dict(),
-            "control": self.control.as_dict(),
-            "initial": dict(base.initial),
+                           f"(value {self.value:.8g}; best harmonic {self.harmonic_value:.8g}); "
+                           f"base: {base.scenario.label}",
         }
 
 
