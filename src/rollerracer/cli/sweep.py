@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import argparse
-import sys
 
 from .common import positive_int, require_extra
 
@@ -66,7 +65,7 @@ def run(args: argparse.Namespace) -> int:
         check_writable(args.netcdf)
     report = run_study(study, args.out, scheduler=args.scheduler, workers=args.workers,
                        processes=not args.in_process, serial=args.serial,
-                       progress=not args.no_progress and sys.stderr.isatty())  # fmt: skip
+                       progress=not args.no_progress)  # a bar, or one line per chunk in a log
     errors = ", ".join(f"{k}: {v}" for k, v in report.errors.items()) or "none"
     print(f"{report.path}: {report.points} points in {report.chunks} chunks; computed "
           f"{report.computed}, already done {report.already_done}; {report.seconds:.1f} s; "
