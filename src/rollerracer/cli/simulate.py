@@ -45,7 +45,8 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         "With --mu the wheel pairs stick while their lateral reaction is within mu N and skid "
         "against Coulomb friction otherwise (engine 'skidding'; needs physical parameters, "
         "e.g. --preset toy); extra columns slip1, slip2 (1 while slipping), s1, s2 (lateral "
-        "slip velocities), hinge_torque, energies and path_length. See docs/skidding.md.",
+        "slip velocities), the energies (torque, power, work, dissipated, skid_dissipation) "
+        "and path_length. See docs/skidding.md.",
     )
     add_friction_options(skid)
     group = parser.add_argument_group("integration and output")
