@@ -14,5 +14,5 @@ def test_bad_search_or_jobs_is_one_line(capsys, tmp_path):
     code, _, err = run(capsys, "reproduce", "--out", tmp_path, "--search", "deep")
     assert code == 2 and err.count("\n") == 1 and "invalid choice: 'deep'" in err
     code, _, err = run(capsys, "reproduce", "--out", tmp_path, "--jobs", "0", "--quiet")
-    assert_one_line_error(code, err, "jobs must be a whole number >= 1, got 0")
+    assert_one_line_error(code, err, "jobs must be an integer >= 1, got 0")
     assert not any(tmp_path.iterdir())  # refused before anything is written

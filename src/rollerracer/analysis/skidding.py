@@ -31,6 +31,7 @@ from typing import Any
 
 import numpy as np
 
+from .._validate import integer_at_least
 from ..control import Control, Harmonic
 from ..engines.skidding import SkidRun, normal_loads
 from ..errors import InvalidParameterError
@@ -318,8 +319,7 @@ def speed_law_run(
     """
     physical = _physical(params)
     _limits(friction, physical)
-    if isinstance(periods, bool) or not isinstance(periods, int) or periods < 10:
-        raise InvalidParameterError(f"periods must be an integer >= 10, got {periods!r}")
+    integer_at_least("periods", periods, 10)
     if (isinstance(samples_per_period, bool) or not isinstance(samples_per_period, int)
             or samples_per_period < 8):
         raise InvalidParameterError(

@@ -25,7 +25,7 @@ from typing import ClassVar
 import numpy as np
 from scipy.integrate import BDF, DOP853, LSODA, RK23, RK45, Radau
 
-from .._validate import finite_float
+from .._validate import finite_float, integer_at_least
 from ..errors import IntegrationError, InvalidParameterError
 from ..model import kinematics
 from ..trajectory import Trajectory
@@ -171,9 +171,7 @@ class ODE(Engine):
 
 def check_budget(name: str, value) -> int:
     """A work budget: an integer >= 1 (InvalidParameterError quoting the value otherwise)."""
-    if isinstance(value, bool) or not isinstance(value, int | np.integer) or value < 1:
-        raise InvalidParameterError(f"{name} must be an integer >= 1, got {value!r}")
-    return int(value)
+    return integer_at_least(name, value, 1)
 
 
 def _rates(problem: Problem, t_end: float | None = None) -> tuple[bool, float, float]:

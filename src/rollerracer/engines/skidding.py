@@ -54,7 +54,7 @@ import numpy as np
 from scipy.integrate import DOP853, LSODA, RK23, RK45, Radau
 from scipy.optimize import brentq
 
-from .._validate import finite_float
+from .._validate import finite_float, integer_at_least
 from ..control import Control
 from ..errors import IntegrationError, InvalidParameterError
 from ..friction import Coulomb
@@ -653,8 +653,7 @@ class Skidding(Engine):
             if not width > 0:
                 raise InvalidParameterError(f"width must be > 0, got {self.width!r}")
             object.__setattr__(self, "width", width)
-        if isinstance(self.scan, bool) or not isinstance(self.scan, int) or self.scan < 8:
-            raise InvalidParameterError(f"scan must be an integer >= 8, got {self.scan!r}")
+        integer_at_least("scan", self.scan, 8)
         object.__setattr__(self, "max_steps", check_budget("max_steps", self.max_steps))
 
     def check(self, problem: Problem) -> None:

@@ -38,6 +38,7 @@ from typing import Any, Self
 
 import numpy as np
 
+from .._validate import integer_at_least
 from .._version import __version__
 from ..analysis import analyze
 from ..errors import InvalidParameterError, OutputError
@@ -194,8 +195,8 @@ def _check_choices(formats: Sequence[str], panels: Sequence[str] | None, search:
         raise InvalidParameterError(
             f"unknown search {search!r}; allowed: {', '.join(SEARCH_CHOICES)}"
         )
-    if jobs is not None and (isinstance(jobs, bool) or not isinstance(jobs, int) or jobs < 1):
-        raise InvalidParameterError(f"jobs must be a whole number >= 1, got {jobs!r}")
+    if jobs is not None:
+        integer_at_least("jobs", jobs, 1)
     return formats, names
 
 

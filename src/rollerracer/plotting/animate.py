@@ -30,6 +30,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from .._validate import integer_at_least
 from ..errors import InvalidParameterError, OutputError, RollerRacerError
 from ..geometry import points
 from ..io import atomic_path, check_writable
@@ -102,8 +103,7 @@ def frame_times(traj: Trajectory, fps: int = DEFAULT_FPS, duration: float = DEFA
 
 def frame_count(fps: int = DEFAULT_FPS, duration: float = DEFAULT_DURATION) -> int:
     """``max(2, round(fps * duration))``, within :data:`MAX_FRAMES`."""
-    if isinstance(fps, bool) or not isinstance(fps, (int, np.integer)) or fps < 1:
-        raise InvalidParameterError(f"fps must be an integer >= 1, got {fps!r}")
+    integer_at_least("fps", fps, 1)
     if not (np.isfinite(duration) and duration > 0):
         raise InvalidParameterError(f"duration must be a number > 0, got {duration!r}")
     frames = float(fps) * float(duration)  # a float: it may overflow to inf, not raise

@@ -19,6 +19,7 @@ from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from typing import Any
 
+from .._validate import integer_at_least
 from ..control import Control
 from ..errors import ConfigError
 from ..params import PhysicalParams, ReducedParams
@@ -221,9 +222,7 @@ def choice(*allowed: str) -> Callable[[str, Any], str]:
 
 def positive_int(name: str, value: Any) -> int:
     """An integer >= 1."""
-    if isinstance(value, bool) or not isinstance(value, int) or value < 1:
-        raise ConfigError(f"{name} must be an integer >= 1, got {value!r}")
-    return value
+    return integer_at_least(name, value, 1, ConfigError)
 
 
 def boolean(name: str, value: Any) -> bool:

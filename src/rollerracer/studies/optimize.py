@@ -45,7 +45,7 @@ from typing import Any
 
 import numpy as np
 
-from .._validate import finite_float
+from .._validate import finite_float, integer_at_least
 from ..analysis.grid import grid_quantities
 from ..control import Fourier, Harmonic
 from ..errors import InvalidParameterError, RollerRacerError
@@ -236,8 +236,7 @@ def optimize_gait(params: ReducedParams, omega: float, objective: str = "speed_g
     for name, value in (("phi_max", phi_max), ("s1_min", s1_min), ("omega", omega)):
         if not (math.isfinite(value) and value > 0):
             raise InvalidParameterError(f"{name} must be a finite number > 0, got {value!r}")
-    if isinstance(harmonics, bool) or not isinstance(harmonics, int) or harmonics < 1:
-        raise InvalidParameterError(f"harmonics must be an integer >= 1, got {harmonics!r}")
+    integer_at_least("harmonics", harmonics, 1)
     if harmonics > MAX_HARMONICS:
         raise InvalidParameterError(
             f"harmonics must be at most {MAX_HARMONICS} (the budget MAX_HARMONICS of the "

@@ -42,6 +42,7 @@ from typing import Any
 
 import numpy as np
 
+from .._validate import integer_at_least
 from ..control import Control, Fourier, Harmonic, control_from_mapping
 from ..errors import ConfigError, InvalidParameterError
 from ..hinge_control import flat_control_keys, is_torque_control, override_control
@@ -221,8 +222,7 @@ def _axis(name: str, spec: Any, where: str):
         start = _number(args[0], f"{where}.{kind} start")
         stop = _number(args[1], f"{where}.{kind} stop")
         num = args[2]
-        if isinstance(num, bool) or not isinstance(num, int) or num < 1:
-            raise ConfigError(f"{where}.{kind}: num must be an integer >= 1, got {num!r}")
+        integer_at_least(f"{where}.{kind}: num", num, 1, ConfigError)
         if kind == "logspace":
             if not (start > 0 and stop > 0):
                 raise ConfigError(f"{where}.logspace: start and stop must be > 0 (they are the "
@@ -273,8 +273,7 @@ def _design(spec: Any, where: str) -> Design:
     if method not in ("sobol", "lhs"):
         raise ConfigError(f"{where}.method must be 'sobol' or 'lhs', got {method!r}")
     n = spec.get("n")
-    if isinstance(n, bool) or not isinstance(n, int) or n < 1:
-        raise ConfigError(f"{where}.n must be an integer >= 1, got {n!r}")
+    integer_at_least(f"{where}.n", n, 1, ConfigError)
     seed = spec.get("seed", 0)
     if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
         raise ConfigError(f"{where}.seed must be an integer >= 0, got {seed!r}")
@@ -629,8 +628,7 @@ def _build(spec: Mapping[str, Any], base: Preset, where: str) -> Study:
         quantities = _torque_quantities(quantities, spec.get("quantity") or {}, base, where)
     grid_only = all(q.quantity.grid and q.option("engine") == "grid" for q in quantities)
     chunk_size = spec.get("chunk_size", 65536 if grid_only else 64)
-    if isinstance(chunk_size, bool) or not isinstance(chunk_size, int) or chunk_size < 1:
-        raise ConfigError(f"{where}: chunk_size must be an integer >= 1, got {chunk_size!r}")
+    integer_at_least(f"{where}: chunk_size", chunk_size, 1, ConfigError)
     for key in ("title", "description"):
         if key in spec and not isinstance(spec[key], str):
             raise ConfigError(f"{where}: {key} must be a string, got {spec[key]!r}")
