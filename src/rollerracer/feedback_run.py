@@ -15,7 +15,16 @@ from typing import Any
 
 import numpy as np
 
-from .controls import Decision, Feedback, Measurement, Schedule, Segment
+from .controls import (
+    Decision,
+    Feedback,
+    Measurement,
+    Schedule,
+    Segment,
+    TorqueControl,
+    TorqueSchedule,
+    TorqueSegment,
+)
 from .errors import BudgetError
 from .scenario import Scenario
 from .state import State
@@ -31,9 +40,13 @@ CUMULATIVE_COLUMNS: frozenset[str] = frozenset({
 
 
 def _schedule(gaits: list[Any], starts: list[float], blends: list[float | None],
-              end: float) -> Schedule:
-    """The schedule of ``gaits`` started at ``starts`` (the last one running to ``end``)."""
+              end: float) -> Schedule | TorqueSchedule:
+    """The schedule of ``gaits`` started at ``starts`` (the last one running to ``end``): a
+    blended :class:`Schedule` of gaits, or a :class:`TorqueSchedule` of torque laws."""
     bounds = [*starts[1:], end]
+    if isinstance(gaits[0], TorqueControl):
+        return TorqueSchedule(tuple(TorqueSegment(g, b - s)
+                                    for g, s, b in zip(gaits, starts, bounds, strict=True)))
     segments = [Segment(g, duration=b - s, blend=bl)
                 for g, s, b, bl in zip(gaits, starts, bounds, blends, strict=True)]  # fmt: skip
     return Schedule(tuple(segments))
@@ -77,12 +90,15 @@ def run_feedback(scenario: Scenario, times: np.ndarray,
         choice = feedback.check_choice(feedback.policy(measurement), t_next)
         decisions.append(Decision(t_next, measurement, choice))
         if choice is not None and choice != gait:
-            blend = feedback.blend if feedback.blend is not None else \
-                0.5 * min(feedback.interval(choice), float(choice.period))
+            blend = None if feedback.drives_torque else feedback.blend if feedback.blend \
+                is not None else 0.5 * min(feedback.interval(choice), float(choice.period))
             gaits.append(choice)
             starts.append(t_next)
             blends.append(blend)
-        state = State(v1=measurement.v1, psi=measurement.psi, x=measurement.x, y=measurement.y)
+        hinge = {"phi": measurement.phi, "dphi": measurement.dphi} if feedback.drives_torque \
+            else {}  # a torque-driven hinge carries its angle and rate on
+        state = State(v1=measurement.v1, psi=measurement.psi, x=measurement.x, y=measurement.y,
+                      **hinge)  # fmt: skip
         t = t_next
     realised = _schedule(gaits, starts, blends, max(t_end, starts[-1] + feedback.interval(
         gaits[-1])))

@@ -65,3 +65,28 @@ def test_a_bad_choice_and_the_decision_budget():
         rr.simulate(_scenario(Feedback(lambda m: 3.0, GAIT)))
     with pytest.raises(rr.BudgetError, match="max_decisions = 3"):
         rr.simulate(_scenario(Feedback(lambda m: None, GAIT, max_decisions=3)))
+
+
+def test_a_torque_policy_and_its_realised_torque_schedule():
+    """The hinge driven by a torque the policy picks: the realised TorqueSchedule replays it
+    (the torque jumps at a change, so the replay's solver steps across a kink in phi'')."""
+    from rollerracer.controls import HarmonicTorque, TorqueSchedule
+
+    base = rr.preset("torque_fig9").scenario.with_overrides({"t_end": 30.0})
+    strong = base.control
+    weak = HarmonicTorque(amplitude=0.5 * strong.amplitude, Omega=strong.Omega, bias=strong.bias)
+
+    def throttle(m):
+        return weak if m.v1 > 0.02 else strong  # the plain run reaches 0.026 by t = 30
+
+    options = {"engine": "torque", "rtol": 1e-10, "atol": 1e-12, "samples": 301}
+    run = rr.simulate(base.replace(control=Feedback(throttle, strong)), **options)
+    realised = run.control
+    assert isinstance(realised, TorqueSchedule) and len(realised.segments) >= 2
+    replay = rr.simulate(base.replace(control=realised), **options)
+    assert np.allclose(run.v1, replay.v1, atol=1e-6)
+    assert np.allclose(run.phi, replay.phi, atol=1e-6)
+    assert np.allclose(run.x, replay.x, atol=1e-5)
+    assert Scenario.loads(base.replace(control=realised).dumps()).control == realised
+    with pytest.raises(rr.InvalidParameterError, match="must return a torque control"):
+        rr.simulate(base.replace(control=Feedback(lambda m: GAIT, strong)), **options)

@@ -23,7 +23,7 @@ from .base import (
 )
 from .feedback import Decision, Feedback, Measurement
 from .periodic import Fourier, Harmonic, Hold
-from .schedule import Schedule, Segment
+from .schedule import Schedule, Segment, TorqueSchedule, TorqueSegment
 from .servo import SERVO_KEYS, Servo
 from .shift import shift_control
 from .torque import TORQUE_KEYS, FourierTorque, HarmonicTorque, TabulatedTorque
@@ -49,6 +49,8 @@ __all__ = [
     "Hold",
     "Segment",
     "Schedule",
+    "TorqueSegment",
+    "TorqueSchedule",
     "HarmonicTorque",
     "FourierTorque",
     "TabulatedTorque",

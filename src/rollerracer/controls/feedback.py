@@ -20,7 +20,7 @@ from typing import Any
 
 from .._validate import integer_at_least, positive
 from ..errors import InvalidParameterError
-from .base import AngleControl, ControlBase
+from .base import AngleControl, ControlBase, TorqueControl
 
 __all__ = ["Measurement", "Decision", "Feedback", "MAX_DECISIONS"]
 
@@ -74,8 +74,9 @@ class Feedback(ControlBase):
     """A gait chosen by ``policy`` at each decision instant (module docstring).
 
     Attributes:
-        policy: ``policy(measurement) -> AngleControl | None``.
-        initial: the gait run until the first decision.
+        policy: ``policy(measurement) -> AngleControl | None`` (or ``TorqueControl | None``
+            when ``initial`` is a torque law: then the hinge's torque is what it decides).
+        initial: the gait (or torque law) run until the first decision.
         every: the time between decisions (> 0); None: one period of the current gait.
         blend: the blend time when the gait changes (see Schedule; None: its default).
         max_decisions: the most decisions the run may take (a work budget).
@@ -92,9 +93,9 @@ class Feedback(ControlBase):
     def __post_init__(self) -> None:
         if not callable(self.policy):
             raise InvalidParameterError(f"policy must be callable, got {self.policy!r}")
-        if not isinstance(self.initial, AngleControl):
+        if not isinstance(self.initial, AngleControl | TorqueControl):
             raise InvalidParameterError(
-                f"a feedback control's initial gait must be an angle control, got "
+                f"a feedback control's initial gait must be an angle or torque control, got "
                 f"{self.initial!r}"
             )
         if self.every is not None:
@@ -113,12 +114,20 @@ class Feedback(ControlBase):
         """The time until the next decision while ``gait`` runs."""
         return float(self.every) if self.every is not None else float(gait.period)
 
+    @property
+    def drives_torque(self) -> bool:
+        """True when the policy picks hinge torques (the initial law is a torque control)."""
+        return isinstance(self.initial, TorqueControl)
+
     def check_choice(self, choice: Any, t: float) -> Any:
-        """The policy's choice if it is a gait or None; else InvalidParameterError."""
-        if choice is None or isinstance(choice, AngleControl):
+        """The policy's choice if it is of the initial law's kind or None; else
+        InvalidParameterError."""
+        kind = TorqueControl if self.drives_torque else AngleControl
+        if choice is None or isinstance(choice, kind):
             return choice
+        what = "a torque control" if self.drives_torque else "an angle control"
         raise InvalidParameterError(
-            f"the policy must return an angle control or None, got {choice!r} at t = {t:.6g}"
+            f"the policy must return {what} or None, got {choice!r} at t = {t:.6g}"
         )
 
     def as_dict(self) -> dict[str, Any]:

@@ -41,9 +41,15 @@ from numpy.typing import ArrayLike
 
 from .._validate import check_keys, positive
 from ..errors import ConfigError, InvalidParameterError
-from .base import AngleControl, check_control_table, control_from_mapping, register_control
+from .base import (
+    AngleControl,
+    TorqueControl,
+    check_control_table,
+    control_from_mapping,
+    register_control,
+)
 
-__all__ = ["Segment", "Schedule", "MAX_SEGMENTS"]
+__all__ = ["Segment", "Schedule", "TorqueSegment", "TorqueSchedule", "MAX_SEGMENTS"]
 
 #: the most segments a schedule may have (each is evaluated on every call: a work budget)
 MAX_SEGMENTS = 10_000
@@ -313,3 +319,98 @@ class Schedule(AngleControl):
     def centre(self) -> float:
         """The first segment's centre."""
         return float(self.segments[0].control.centre)
+
+
+@dataclass(frozen=True)
+class TorqueSegment:
+    """One torque law of a :class:`TorqueSchedule`, for ``duration`` time units."""
+
+    control: TorqueControl
+    duration: float
+
+    def __post_init__(self) -> None:
+        if not isinstance(self.control, TorqueControl):
+            raise InvalidParameterError(
+                f"a torque schedule's segment must be a torque control, got {self.control!r}"
+            )
+        object.__setattr__(self, "duration", positive("duration", self.duration))
+
+    def as_dict(self) -> dict[str, Any]:
+        """The torque law's table with its ``duration``."""
+        return {**self.control.as_dict(), "duration": self.duration}
+
+
+@register_control
+@dataclass(frozen=True)
+class TorqueSchedule(TorqueControl):
+    """Torque laws run one after the other, each from its own time 0 (a torque may jump: the
+    hinge's φ'' jumps, φ and φ' stay continuous). After the last span its law goes on.
+
+    In TOML: ``kind = "torque_schedule"`` and ``[[control.segments]]`` torque tables, each
+    with a ``duration``.
+    """
+
+    kind = "torque_schedule"
+
+    segments: tuple[TorqueSegment, ...]
+
+    def __post_init__(self) -> None:
+        segments = self.segments
+        if not isinstance(segments, Sequence) or not segments:
+            raise InvalidParameterError(
+                f"a torque schedule needs a non-empty sequence of segments, got {segments!r}"
+            )
+        if len(segments) > MAX_SEGMENTS:
+            raise InvalidParameterError(
+                f"a torque schedule may have at most {MAX_SEGMENTS} segments, got "
+                f"{len(segments)}"
+            )
+        object.__setattr__(self, "segments", tuple(segments))
+
+    @classmethod
+    def from_mapping(cls, data: Mapping[str, Any], where: str = "") -> TorqueSchedule:
+        """From ``kind = "torque_schedule"`` and ``[[control.segments]]`` with durations."""
+        data = dict(data)
+        check_keys(data, ("kind", "segments"), "key(s) for a torque schedule", where)
+        segments = data.get("segments")
+        if not isinstance(segments, list) or not segments:
+            raise ConfigError(f"{where}: a torque schedule needs [[control.segments]] tables, "
+                              f"got {segments!r}")  # fmt: skip
+        built = []
+        for i, table in enumerate(segments):
+            if not isinstance(table, Mapping) or "duration" not in table:
+                raise ConfigError(f"{where} segment {i + 1}: a table with a duration, got "
+                                  f"{table!r}")  # fmt: skip
+            table = dict(table)
+            duration = table.pop("duration")
+            control = control_from_mapping(table, f"{where} segment {i + 1}".strip())
+            built.append(TorqueSegment(control, duration))
+        return cls(tuple(built))
+
+    def as_dict(self) -> dict[str, Any]:
+        """``{"kind": "torque_schedule", "segments": [...]}``."""
+        return {"kind": self.kind, "segments": [s.as_dict() for s in self.segments]}
+
+    @property
+    def starts(self) -> np.ndarray:
+        """The start time of each segment (the first at 0)."""
+        lengths = [s.duration for s in self.segments]
+        return np.concatenate([[0.0], np.cumsum(lengths[:-1])])
+
+    @property
+    def period(self) -> float:
+        """Not periodic: its time scale is the first law's period."""
+        return float(self.segments[0].control.period)
+
+    def torque(self, t: ArrayLike, phi: ArrayLike, dphi: ArrayLike) -> np.ndarray:
+        """τ of the segment running at t, at its local time."""
+        t = np.asarray(t, dtype=float)
+        phi, dphi = np.broadcast_arrays(t, np.asarray(phi, float), np.asarray(dphi, float))[1:]
+        starts = self.starts
+        index = np.clip(np.searchsorted(starts, t, side="right") - 1, 0, len(starts) - 1)
+        out = np.empty(t.shape)
+        for k, segment in enumerate(self.segments):
+            mask = index == k
+            if np.any(mask):
+                out[mask] = segment.control.torque(t[mask] - starts[k], phi[mask], dphi[mask])
+        return out
