@@ -214,23 +214,22 @@ def test_keyboard_interrupt_inside_a_netcdf_write_leaves_no_temporary(tmp_path, 
     assert os.listdir(tmp_path) == []
 
 
-@pytest.mark.skipif(not hasattr(__import__("signal"), "pthread_sigmask"), reason="no sigmask")
 def test_ctrl_c_as_the_temporary_is_created_leaves_nothing(tmp_path, monkeypatch):
-    """SIGINT delivered the moment mkstemp has made the file (before its name is returned):
-    held until the name is known, then KeyboardInterrupt, and the file is removed."""
-    import signal
-    import tempfile
+    """Ctrl-C the instant the temporary file exists (before atomic_path gets control back):
+    its name was chosen before it was created, so the file is still removed. (Masking SIGINT
+    instead failed when another thread of the process took the signal.)"""
+    from rollerracer import io
 
-    real = tempfile.mkstemp
+    real = os.open
 
-    def mkstemp_then_ctrl_c(*args, **kwargs):
-        result = real(*args, **kwargs)
-        os.kill(os.getpid(), signal.SIGINT)  # pending while held, else raised right here
-        return result
+    def open_then_ctrl_c(*args, **kwargs):
+        os.close(real(*args, **kwargs))  # the file now exists
+        raise KeyboardInterrupt
 
-    monkeypatch.setattr(tempfile, "mkstemp", mkstemp_then_ctrl_c)
+    monkeypatch.setattr(io.os, "open", open_then_ctrl_c)
     with pytest.raises(KeyboardInterrupt):
         atomic_write(tmp_path / "x.nc", lambda p: p.write_text("never"))
+    monkeypatch.undo()
     assert os.listdir(tmp_path) == []
 
 

@@ -24,8 +24,7 @@ import dataclasses
 import math
 import os
 import re
-import signal
-import tempfile
+import secrets
 import tomllib
 from collections.abc import Callable, Iterable, Iterator, Mapping
 from pathlib import Path
@@ -278,14 +277,22 @@ def atomic_path(path: str | os.PathLike[str]) -> Iterator[Path]:
     path = check_writable(path)
     tmp: Path | None = None
     try:
-        # Ctrl-C is held back until the temporary has a name to remove
-        with _signals_held():
+        fd = None
+        for _ in range(100):  # a clash of random names is vanishingly rare
+            # the name is known before the file exists, so a Ctrl-C at any instant after it
+            # is created finds a name to remove (masking SIGINT would not: another thread
+            # of the process may take the signal)
+            tmp = path.parent / f".{path.name}.{secrets.token_hex(4)}.tmp"
             try:
-                fd, tmp_name = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp",
-                                                dir=path.parent)  # fmt: skip
+                fd = os.open(tmp, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o600)
+                break
+            except FileExistsError:
+                continue
             except OSError as exc:
+                tmp = None
                 raise OutputError(f"cannot write {_shown(path)}: {exc.strerror or exc}") from None
-            tmp = Path(tmp_name)
+        if fd is None:
+            raise OutputError(f"cannot write {_shown(path)}: no free temporary name beside it")
         os.close(fd)
         yield tmp
         os.chmod(tmp, 0o666 & ~_umask())
@@ -296,20 +303,6 @@ def atomic_path(path: str | os.PathLike[str]) -> Iterator[Path]:
         if isinstance(exc, OSError) and not isinstance(exc, OutputError):
             raise OutputError(f"cannot write {_shown(path)}: {exc.strerror or exc}") from None
         raise
-
-
-@contextlib.contextmanager
-def _signals_held() -> Iterator[None]:
-    """Block SIGINT in this thread for the block (where the platform can): a Ctrl-C arrives
-    as KeyboardInterrupt when the block ends, not half-way through it."""
-    if not hasattr(signal, "pthread_sigmask"):
-        yield
-        return
-    previous = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
-    try:
-        yield
-    finally:
-        signal.pthread_sigmask(signal.SIG_SETMASK, previous)
 
 
 @contextlib.contextmanager

@@ -200,7 +200,7 @@ def _rates(problem: Problem, t_end: float | None = None) -> tuple[bool, float, f
         R = _cumulative(r, s)
         J = _cumulative(np.exp(-R) * q, s)
         a, b = math.exp(R[-1]), math.exp(R[-1]) * J[-1]
-        periods = max(1, int(t_end / T))
+        periods = max(1.0, math.floor(t_end / T) * 1.0)  # a float: t_end may be 1e300
         n = np.unique(np.concatenate([np.linspace(0, periods - 1, 17),
                                       np.geomspace(1, periods, 17) - 1]).round())
         if a == 1.0:
