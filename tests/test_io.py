@@ -279,4 +279,4 @@ def test_a_file_name_too_long_for_the_temporary_is_refused_quoted_short(tmp_path
         check_writable(tmp_path / ("b" + fits))
     message = str(info.value)
     assert "too long" in message and f"{len(fits) + 1} characters" in message
-    assert len(message) < 200 + len(str(tmp_path))  # quoted shortened
+    assert "b" + fits not in message and len(message) < 320  # quoted shortened

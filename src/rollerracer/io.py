@@ -243,8 +243,8 @@ def check_writable(path: str | os.PathLike[str]) -> Path:
 _NAME_MAX = 255
 #: characters the temporary name adds to the destination's: "." + "." + 8 random + ".tmp"
 _TMP_EXTRA = 14
-#: names longer than this are quoted shortened in messages
-_SHOWN_CHARACTERS = 80
+#: paths longer than this are quoted shortened in messages (to their two ends)
+_SHOWN_CHARACTERS = 200
 
 
 def _shown(path: str | os.PathLike[str]) -> str:
