@@ -214,7 +214,6 @@ def test_keyboard_interrupt_inside_a_netcdf_write_leaves_no_temporary(tmp_path, 
     assert os.listdir(tmp_path) == []
 
 
-@pytest.mark.skipif(not hasattr(__import__("signal"), "pthread_sigmask"), reason="no sigmask")
 def test_ctrl_c_as_the_temporary_is_created_leaves_nothing(tmp_path, monkeypatch):
     """SIGINT delivered the moment mkstemp has made the file (before its name is returned):
     held until the name is known, then KeyboardInterrupt, and the file is removed."""
@@ -280,4 +279,4 @@ def test_a_file_name_too_long_for_the_temporary_is_refused_quoted_short(tmp_path
         check_writable(tmp_path / ("b" + fits))
     message = str(info.value)
     assert "too long" in message and f"{len(fits) + 1} characters" in message
-    assert len(message) < 200 + len(str(tmp_path))  # quoted shortened
+    assert "b" + fits not in message and len(message) < 320  # quoted shortened

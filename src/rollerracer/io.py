@@ -27,6 +27,7 @@ import os
 import re
 import signal
 import tempfile
+import threading
 import tomllib
 from collections.abc import Callable, Iterable, Iterator, Mapping
 from pathlib import Path
@@ -259,8 +260,8 @@ def check_writable(path: str | os.PathLike[str]) -> Path:
 _NAME_MAX = 255
 #: characters the temporary name adds to the destination's: "." + "." + 8 random + ".tmp"
 _TMP_EXTRA = 14
-#: names longer than this are quoted shortened in messages
-_SHOWN_CHARACTERS = 80
+#: paths longer than this are quoted shortened in messages (to their two ends)
+_SHOWN_CHARACTERS = 200
 
 
 def _shown(path: str | os.PathLike[str]) -> str:
@@ -315,16 +316,28 @@ def atomic_path(path: str | os.PathLike[str]) -> Iterator[Path]:
 
 @contextlib.contextmanager
 def _signals_held() -> Iterator[None]:
-    """Block SIGINT in this thread for the block (where the platform can): a Ctrl-C arrives
-    as KeyboardInterrupt when the block ends, not half-way through it."""
-    if not hasattr(signal, "pthread_sigmask"):
+    """Hold Ctrl-C for the block: a SIGINT received in it is passed on to the previous
+    handler (KeyboardInterrupt) when the block ends, not half-way through it.
+
+    Python runs signal handlers in the main thread only, whichever thread the system chose,
+    so a handler swapped in the main thread holds it (blocking the signal in this thread
+    would not: another thread may receive it). Elsewhere there is nothing to hold.
+    """
+    if threading.current_thread() is not threading.main_thread():
         yield
         return
-    previous = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
+    held: list[Any] = []
+    previous = signal.getsignal(signal.SIGINT)
+    if not callable(previous):  # ignored, the default, or set outside Python: leave it
+        yield
+        return
+    signal.signal(signal.SIGINT, lambda signum, frame: held.append(frame))
     try:
         yield
     finally:
-        signal.pthread_sigmask(signal.SIG_SETMASK, previous)
+        signal.signal(signal.SIGINT, previous)
+        if held:
+            previous(signal.SIGINT, held[0])
 
 
 @contextlib.contextmanager
