@@ -210,3 +210,29 @@ def test_a_horizon_beyond_the_sample_budget_is_refused_with_its_t_end():
     message = str(info.value)
     assert "t_end = 1e+06" in message and "4.07e+07 samples" in message
     assert "more than simulate's 2000000" in message
+
+
+def test_the_scenario_form_reads_its_floor():
+    """slip_report(scenario) takes mu and the loads from the scenario's floor: the same report
+    as the older call with those numbers (loads from gravity: the static split of the weight,
+    computed by the skidding engine's normal_loads)."""
+    from rollerracer.engines.skidding import normal_loads
+    from rollerracer.friction import Coulomb
+
+    toy = preset("toy")
+    floor = Coulomb(0.3, gravity=9.81)
+    scenario = toy.scenario.replace(floor=floor, t_end=8.0)
+    loads = normal_loads(floor, toy.physical)
+    new = slip_report(scenario)
+    old = slip_report(toy.physical, toy.control, 8.0, 0.3, loads, **toy.initial)
+    assert new.normal_loads == old.normal_loads == loads
+    assert new.mu_needed == old.mu_needed and new.margin == old.margin
+    assert slip_onset(scenario) == old.onset
+
+
+def test_the_scenario_form_needs_a_floor_and_nothing_beside_it():
+    scenario = preset("fig3").scenario
+    with pytest.raises(InvalidParameterError, match="needs a floor"):
+        slip_report(scenario)
+    with pytest.raises(InvalidParameterError, match="got also mu"):
+        slip_report(scenario, mu=0.5)

@@ -13,7 +13,8 @@ def test_no_slip(capsys):
                          "15", "15")  # fmt: skip
     assert code == 0 and err == ""
     assert out.splitlines()[0] == "no slip before t_end = 50"
-    assert "problem: preset fig3" in out
+    # the floor of the check is part of the problem it reports (fig3 has none of its own)
+    assert "problem: custom, from fig3 with mu=0.5, normal_loads=[15, 15]" in out
     assert "none suffices without friction" in out
 
 
@@ -39,6 +40,7 @@ def test_slip_json(capsys):
 
 def test_slip_json_echoes_the_problem_and_the_margins(capsys):
     from rollerracer.analysis.slip import slip_report
+    from rollerracer.friction import Coulomb
     from rollerracer.presets import preset
 
     code, out, _ = run(capsys, "slip", "--preset", "fig9", "--set", "alpha=0.4", "--set",
@@ -46,12 +48,16 @@ def test_slip_json_echoes_the_problem_and_the_margins(capsys):
                        "--json")  # fmt: skip
     assert code == 0
     data = json.loads(out)
-    assert data["provenance"] == "custom, from fig9 with alpha=0.4, v1_0=0.2, t_end=30"
+    assert data["provenance"] == ("custom, from fig9 with alpha=0.4, v1_0=0.2, t_end=30, mu=0.5, "
+                                  "normal_loads=[15, 10]")
     assert data["control"]["alpha"] == 0.4 and data["params"]["k1"] == 0.1
     assert data["initial"] == {"v1_0": 0.2, "psi_0": 0.0, "x_0": 0.0, "y_0": 0.0}
     p = preset("fig9").with_overrides({"alpha": 0.4, "v1_0": 0.2, "t_end": 30})
     report = slip_report(p.params, p.control, 30.0, 0.5, (15, 10), **p.initial)
     assert data["mu_needed"] == report.mu_needed
+    # the scenario form of the library call is the same computation
+    floor = Coulomb(0.5, normal_loads=(15, 10))
+    assert slip_report(p.scenario.replace(floor=floor)).mu_needed == report.mu_needed
     assert data["margin"] == report.margin
     assert data["mu_needed_attractor"] == report.mu_needed_attractor
     assert data["mu_needed_attractor"] > 0
@@ -76,8 +82,8 @@ def test_slip_text_gives_the_margins(capsys):
         (["--mu", "0.5", "--normal-loads", "-1", "15"], ["N1", "got -1.0"]),
         (["--mu", "0.5", "--normal-loads", "15", "-3"], ["N2", "got -3.0"]),
         (["--mu", "0.5", "--normal-loads", "0", "15"], ["N1", "> 0", "got 0.0"]),
-        (["--mu", "0.5", "--normal-loads", "15"], ["two numbers", "got 1"]),
-        (["--mu", "0.5", "--normal-loads", "1", "2", "3"], ["two numbers", "got 3"]),
+        (["--mu", "0.5", "--normal-loads", "15"], ["two numbers", "got (15.0,)"]),
+        (["--mu", "0.5", "--normal-loads", "1", "2", "3"], ["two numbers", "got (1.0, 2.0, 3.0)"]),
         (["--mu", "0.5"], ["--normal-loads"]),
         (["--normal-loads", "15", "15"], ["--mu"]),
         (["--mu", "0.5", "--normal-loads", "15", "15", "--t-end", "-1"], ["--t-end"]),

@@ -48,6 +48,7 @@ from ..errors import InvalidParameterError
 from ..hinge_control import is_torque_control
 from ..model import Model, kinematics
 from ..params import PhysicalParams, ReducedParams
+from ..scenario import Scenario
 from ..simulation import MAX_SAMPLES, simulate
 from ..trajectory import Trajectory
 from .viscous import viscous
@@ -59,6 +60,7 @@ __all__ = [
     "slip_onset_in_trajectory",
     "slip_report",
     "slip_report_of_trajectory",
+    "floor_of_scenario",
     "attractor_mu_needed",
     "contact_forces",
 ]
@@ -303,12 +305,39 @@ def slip_onset_in_trajectory(
     )
 
 
+def floor_of_scenario(scenario: Scenario) -> tuple[float, tuple[float, float]]:
+    """(mu, (N1, N2)) of the scenario's floor: its loads, or the static split of the weight.
+
+    Raises:
+        InvalidParameterError: a scenario without a floor, or loads from gravity without
+            physical parameters.
+    """
+    from ..engines.skidding import normal_loads
+
+    if scenario.floor is None:
+        raise InvalidParameterError(
+            f"the slip check needs a floor, and the scenario {scenario.label!r} has none: give "
+            "it one (scenario.replace(floor=Coulomb(mu, gravity=9.81)); rollerracer slip --mu)"
+        )
+    return scenario.floor.mu, normal_loads(scenario.floor, scenario.physical)
+
+
+def _scenario_run(scenario: Scenario, samples: int | None, rtol: float,
+                  atol: float) -> Trajectory:  # fmt: skip
+    """The rolling run of a scenario scanned for slip (its floor set aside: the check asks
+    whether the ideal run would slip)."""
+    if is_torque_control(scenario.control):
+        _refuse_torque(scenario.control)
+    samples = _scan_samples(scenario.t_end - scenario.t0, scenario.control, samples)
+    return simulate(scenario.replace(floor=None), samples=samples, rtol=rtol, atol=atol)
+
+
 def slip_onset(
-    params: ReducedParams | PhysicalParams,
-    control: Control,
-    t_end: float,
-    mu: float,
-    normal_loads: Sequence[float],
+    params: Scenario | ReducedParams | PhysicalParams,
+    control: Control | None = None,
+    t_end: float | None = None,
+    mu: float | None = None,
+    normal_loads: Sequence[float] | None = None,
     *,
     include_rolling_friction: bool = False,
     v1_0: float = 0.0,
@@ -321,28 +350,61 @@ def slip_onset(
 ) -> SlipOnset | None:
     """Simulate from t = 0 to ``t_end`` and return the first slip, or None if none before.
 
-    ``samples`` defaults to max(2001, 256 per period of the control); see
-    :func:`slip_onset_in_trajectory` for the rest.
+    The problem is a :class:`~rollerracer.scenario.Scenario` (its floor gives mu and the
+    loads, its horizon and state the run), or, as older scripts write it, ``params, control,
+    t_end, mu, normal_loads`` with the initial keywords.  ``samples`` defaults to
+    max(2001, 256 per period of the control); see :func:`slip_onset_in_trajectory` for the
+    rest.
 
     Raises:
         InvalidParameterError: bad mu or loads (checked before simulating), or a bad run.
     """
-    _check_inputs(mu, normal_loads)
-    traj = _run(params, control, t_end, v1_0, psi_0, x_0, y_0, samples, rtol, atol)
+    traj, mu, normal_loads = _problem_run(params, control, t_end, mu, normal_loads,
+                                          (v1_0, psi_0, x_0, y_0), samples, rtol, atol)
     return slip_onset_in_trajectory(
         traj, mu, normal_loads, include_rolling_friction=include_rolling_friction
     )
 
 
+def _problem_run(params, control, t_end, mu, normal_loads, start, samples, rtol, atol):
+    """(run, mu, loads) of either form of :func:`slip_onset` / :func:`slip_report`."""
+    if isinstance(params, Scenario):
+        given = [name for name, value in (("control", control), ("t_end", t_end), ("mu", mu),
+                                          ("normal_loads", normal_loads)) if value is not None]
+        if given or any(start):
+            raise InvalidParameterError(
+                "the slip check of a scenario takes the problem and the floor from it; got "
+                f"also {', '.join(given) or 'an initial state'}: change the scenario instead "
+                "(scenario.replace(floor=Coulomb(...)), scenario.with_overrides({...}))"
+            )
+        mu, normal_loads = floor_of_scenario(params)
+        _check_inputs(mu, normal_loads)
+        return _scenario_run(params, samples, rtol, atol), mu, normal_loads
+    _check_inputs(mu, normal_loads)
+    return _run(params, control, t_end, *start, samples, rtol, atol), mu, normal_loads
+
+
 def _run(params, control, t_end, v1_0, psi_0, x_0, y_0, samples, rtol, atol) -> Trajectory:
     """The run scanned for slip: max(2001, 256 samples per period) unless ``samples``."""
     if is_torque_control(control):
-        raise InvalidParameterError(
-            f"the slip onset is computed for a prescribed hinge angle, got the torque control "
-            f"{control!r}; for a torque-driven hinge run simulate(..., friction=Coulomb(...)) "
-            "(rollerracer simulate --mu): its first slip is in the run's info"
-        )
+        _refuse_torque(control)
+    samples = _scan_samples(t_end, control, samples)
+    return simulate(
+        params, control, t_end, v1_0=v1_0, psi_0=psi_0, x_0=x_0, y_0=y_0,
+        rtol=rtol, atol=atol, samples=samples,
+    )  # fmt: skip
 
+
+def _refuse_torque(control) -> None:
+    raise InvalidParameterError(
+        f"the slip onset is computed for a prescribed hinge angle, got the torque control "
+        f"{control!r}; for a torque-driven hinge run simulate(..., friction=Coulomb(...)) "
+        "(rollerracer simulate --mu): its first slip is in the run's info"
+    )
+
+
+def _scan_samples(t_end, control, samples: int | None) -> int | None:
+    """The samples of the slip scan: ``samples``, else max(2001, 256 per period)."""
     if samples is None:
         try:
             periods = float(t_end) / control.period
@@ -357,10 +419,7 @@ def _run(params, control, t_end, v1_0, psi_0, x_0, y_0, samples, rtol, atol) -> 
                 f"more than simulate's {MAX_SAMPLES}; give a shorter t_end or fewer samples "
                 "(samples=..., rollerracer slip --samples N)")
         samples = max(2001, int(math.ceil(wanted)) + 1)
-    return simulate(
-        params, control, t_end, v1_0=v1_0, psi_0=psi_0, x_0=x_0, y_0=y_0,
-        rtol=rtol, atol=atol, samples=samples,
-    )  # fmt: skip
+    return samples
 
 
 def _ratios(forces, loads):
@@ -458,11 +517,11 @@ def slip_report_of_trajectory(
 
 
 def slip_report(
-    params: ReducedParams | PhysicalParams,
-    control: Control,
-    t_end: float,
-    mu: float,
-    normal_loads: Sequence[float],
+    params: Scenario | ReducedParams | PhysicalParams,
+    control: Control | None = None,
+    t_end: float | None = None,
+    mu: float | None = None,
+    normal_loads: Sequence[float] | None = None,
     *,
     include_rolling_friction: bool = False,
     v1_0: float = 0.0,
@@ -473,13 +532,14 @@ def slip_report(
     rtol: float = 1e-10,
     atol: float = 1e-12,
 ) -> SlipReport:
-    """Simulate as :func:`slip_onset` does and return the onset with the margins.
+    """Simulate as :func:`slip_onset` does (either of its forms: a scenario with a floor, or
+    the older arguments) and return the onset with the margins.
 
     Raises:
         InvalidParameterError: bad mu or loads (checked before simulating), or a bad run.
     """
-    _check_inputs(mu, normal_loads)
-    traj = _run(params, control, t_end, v1_0, psi_0, x_0, y_0, samples, rtol, atol)
+    traj, mu, normal_loads = _problem_run(params, control, t_end, mu, normal_loads,
+                                          (v1_0, psi_0, x_0, y_0), samples, rtol, atol)
     return slip_report_of_trajectory(
         traj, mu, normal_loads, include_rolling_friction=include_rolling_friction
     )

@@ -8,7 +8,6 @@ import json
 from ..errors import InvalidParameterError
 from ..friction import Coulomb
 from .common import (
-    DEFAULT_GRAVITY,
     add_friction_options,
     add_problem_options,
     angle_initial,
@@ -16,6 +15,7 @@ from .common import (
     positive_int,
     problem_echo,
     resolve_problem,
+    with_floor,
 )
 
 HELP = "find the first time a wheel pair would need more than mu N to roll without slipping"
@@ -55,33 +55,20 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 def run(args: argparse.Namespace) -> int:
     """Resolve the problem, find the onset and the margins, print them."""
-    from ..analysis.slip import slip_report
+    from ..analysis.slip import floor_of_scenario, slip_report
 
     problem = resolve_problem(args)
-    loads = args.normal_loads
-    if loads is None:
-        if problem.physical is None:
-            raise InvalidParameterError(
-                f"give --normal-loads N1 N2: preset {problem.name!r} has reduced parameters "
-                "only, and the loads from the masses and g need physical ones (the 'toy' "
-                "preset has them)"
-            )
-        from ..engines.skidding import normal_loads
-
-        gravity = DEFAULT_GRAVITY if args.gravity is None else args.gravity
-        loads = list(normal_loads(Coulomb(args.mu, gravity=gravity), problem.physical))
-    elif args.gravity is not None:
-        raise InvalidParameterError("give --normal-loads or --gravity, not both")
-    report = slip_report(
-        problem.params,
-        problem.control,
-        problem.t_end,
-        args.mu,
-        loads,
-        include_rolling_friction=args.rolling_friction,
-        samples=args.samples,
-        **angle_initial(problem),  # a torque control is refused by the library
-    )
+    if args.normal_loads is None and problem.physical is None:
+        raise InvalidParameterError(
+            f"give --normal-loads N1 N2: preset {problem.name!r} has reduced parameters "
+            "only, and the loads from the masses and g need physical ones (the 'toy' "
+            "preset has them)"
+        )
+    problem = with_floor(problem, args)
+    mu, loads = floor_of_scenario(problem.scenario)
+    loads = list(loads)
+    report = slip_report(problem.scenario, include_rolling_friction=args.rolling_friction,
+                         samples=args.samples)  # a torque control is refused by the library
     onset = report.onset
     if args.json:
         data = {
