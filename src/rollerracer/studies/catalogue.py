@@ -23,6 +23,7 @@ from .._validate import integer_at_least
 from ..control import Control
 from ..errors import ConfigError
 from ..params import PhysicalParams, ReducedParams
+from ..scenario import Scenario
 
 __all__ = [
     "Point",
@@ -56,16 +57,34 @@ ERROR_CODES: dict[str, int] = {
 
 @dataclass(frozen=True)
 class Point:
-    """One parameter point: the problem and the option values of the point.
+    """One parameter point of a study: its problem, a :class:`~rollerracer.scenario.Scenario`.
 
-    ``t_end`` is the study's default horizon; a group reads its own from ``options``.
+    A thin view: the fields the groups read (``params``, ``control``, ``initial``, ``t_end``,
+    ``physical``) are the scenario's.  ``t_end`` is the study's default horizon; a group reads
+    its own from ``options``.
     """
 
-    params: ReducedParams
-    control: Control
-    initial: Mapping[str, float]
-    t_end: float
-    physical: PhysicalParams | None = None
+    scenario: Scenario
+
+    @property
+    def params(self) -> ReducedParams:
+        return self.scenario.params
+
+    @property
+    def physical(self) -> PhysicalParams | None:
+        return self.scenario.physical
+
+    @property
+    def control(self) -> Control:
+        return self.scenario.control
+
+    @property
+    def initial(self) -> dict[str, float]:
+        return self.scenario.initial
+
+    @property
+    def t_end(self) -> float:
+        return self.scenario.t_end
 
 
 @dataclass(frozen=True)

@@ -404,16 +404,14 @@ def problem_at(base: Preset, values: Mapping[str, float]) -> tuple[Point, dict[s
         else:
             control = Harmonic(**{**{k: v for k, v in control.as_dict().items() if k != "kind"},
                                   **control_keys})  # fmt: skip
-    point = Point(
-        params=base.params.replace(**params) if params else base.params,
-        control=control,
-        initial={**base.initial, **initial},
-        t_end=float(values.get("t_end", base.t_end)),
+    scenario = base.scenario
+    point = Point(scenario.replace(
         # the base's masses and moments hold only while no reduced parameter is changed
-        physical=None if params else base.physical,
-    )
-    if not point.t_end > 0:
-        raise InvalidParameterError(f"t_end must be > 0, got {point.t_end!r}")
+        vehicle=scenario.params.replace(**params) if params else scenario.vehicle,
+        control=control,
+        state=State.from_initial({**scenario.initial, **initial}),
+        t_end=float(values.get("t_end", scenario.t_end)),
+    ))
     return point, options
 
 
@@ -620,10 +618,7 @@ def _build(spec: Mapping[str, Any], base: Preset, where: str) -> Study:
             point, _ = problem_at(base, fixed)
         except InvalidParameterError as exc:
             raise ConfigError(f"{where} [set]: {exc}") from None
-        vehicle = point.physical if point.physical is not None else point.params
-        base = base.with_scenario(base.scenario.replace(
-            vehicle=vehicle, control=point.control,
-            state=State.from_initial(point.initial), t_end=point.t_end))  # fmt: skip
+        base = base.with_scenario(point.scenario)
     if is_torque_control(base.control):
         quantities = _torque_quantities(quantities, spec.get("quantity") or {}, base, where)
     grid_only = all(q.quantity.grid and q.option("engine") == "grid" for q in quantities)
