@@ -13,7 +13,8 @@ A horizon that starts at t0 > 0 runs the control shifted by t0
 (:func:`rollerracer.controls.shift_control`) from t = 0 and adds t0 to the times, so every
 engine continues a run. A :class:`~rollerracer.controls.Feedback` control is integrated from
 decision to decision (:mod:`rollerracer.feedback_run`). The trajectory carries the scenario's
-provenance and unit system.
+provenance and unit system, and a frictionless run on a periodic gait its ``turn`` events (the
+turning times of :mod:`rollerracer.model.turns`).
 """
 
 from __future__ import annotations
@@ -24,15 +25,16 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from ._validate import finite_float, integer_at_least
-from .controls import Feedback, shift_control
+from .controls import Feedback, PeriodicControl, shift_control
 from .engines import Engine, Problem, choose_engine, make_engine
 from .errors import IntegrationError, InvalidParameterError
 from .feedback_run import run_feedback
 from .model import Model
+from .model.turns import turns_of_run
 from .params import PhysicalParams, ReducedParams
 from .scenario import Scenario
 from .state import State
-from .trajectory import Trajectory
+from .trajectory import Event, Trajectory
 
 __all__ = ["simulate", "sample_times", "DEFAULT_SAMPLES", "MAX_SAMPLES"]
 
@@ -184,6 +186,7 @@ def run_scenario(scenario: Scenario, *, engine: str | Engine = "auto",
             scenario, control, state, piece, engine, engine_options, start))
     trajectory = _run_segment(scenario, scenario.control, scenario.state, times, engine,
                               engine_options, scenario.t0)  # fmt: skip
+    trajectory = _with_turns(scenario, trajectory)
     info = {**trajectory.info, "unit_system": scenario.units}
     if label:
         info["provenance"] = scenario.label
@@ -212,8 +215,25 @@ def _run_segment(scenario: Scenario, control: Any, initial: State, times: np.nda
         ) from None
     _check_finite(trajectory)
     if t0:
-        trajectory = trajectory.replace(t=times, control=control)
+        events = [Event(e.t + t0, e.kind, e.detail) for e in trajectory.events]
+        trajectory = trajectory.replace(t=times, control=control, events=events)
     return trajectory
+
+
+def _with_turns(scenario: Scenario, trajectory: Trajectory) -> Trajectory:
+    """The run with its ``turn`` events (:mod:`rollerracer.model.turns`) when it is a
+    frictionless racer on a periodic gait, rolling (no floor): the motion whose turns the
+    paper studies.  With friction the motion settles on a circle or a line and has none."""
+    p = scenario.params
+    if not (isinstance(scenario.control, PeriodicControl) and scenario.floor is None
+            and p.k1 == 0 and p.k2 == 0):
+        return trajectory
+    period = float(scenario.control.period)
+    turns, axis = turns_of_run(trajectory.t, trajectory.x, trajectory.y, period)
+    if axis is None:
+        return trajectory
+    events = [Event(t, "turn", {"axis": axis, "period": period}) for t in turns]
+    return trajectory.replace(events=sorted([*trajectory.events, *events], key=lambda e: e.t))
 
 
 def _check_finite(trajectory: Trajectory) -> None:

@@ -216,7 +216,8 @@ EVENT_KINDS: Mapping[str, str] = types.MappingProxyType({
     "skid_reverse": "a slipping pair comes to rest sideways and slips the other way "
                     "(detail: pair, direction, mode)",
     "slip_onset": "the first time a wheel pair slips (detail: pair)",
-    "turn": "a turning time of the motion (detail: what turned)",
+    "turn": "the direction of travel along the motion's axis reverses (detail: axis, the "
+            "angle of that axis; period, the gait's; see rollerracer.model.turns)",
     "singular_stop": "the run stopped at a singular configuration, S1 = 0 (detail: phi)",
     "decision": "a decision of a feedback control (detail: the control's)",
 })

@@ -50,6 +50,7 @@ from scipy.optimize import brentq
 from ..engines.periodic import DEFAULT_MAX_PERIODS, DEFAULT_MAX_WORK, check_periodic_budget
 from ..errors import BudgetError, InvalidParameterError
 from ..model import PANEL_NODES, PeriodMap, chebyshev_on_period
+from ..model.turns import motion_axis, turn_times_from_positions, turns_of_displacements
 from .viscous import ViscousAnalysis
 
 __all__ = [
@@ -242,33 +243,6 @@ def period_displacements(pm: PeriodMap, n_periods: int, v1_0: float = 0.0,
     return np.exp(1j * psi) * _displacements(pm, u)
 
 
-def motion_axis(displacements: np.ndarray) -> float:
-    """Angle of the principal axis of the displacements: arg(sum D^2)/2 (sign-free)."""
-    D = np.asarray(displacements, dtype=complex)
-    return 0.5 * float(np.angle(np.sum(D * D)))
-
-
-def turn_times_from_positions(z: np.ndarray, period: float, axis: float | None = None,
-                              t_start: float = 0.0) -> np.ndarray:
-    """Turn times from the positions z_n = x + i y of P at the period starts t_start + nT.
-
-    The displacement of period n is attributed to its midpoint; a turn is a sign change of
-    its projection on the axis (default: the principal axis), timed by linear interpolation.
-    """
-    D = np.diff(np.asarray(z, dtype=complex))
-    return _turns_of_displacements(D, period, axis, t_start)
-
-
-def _turns_of_displacements(D, period, axis, t_start=0.0):
-    if D.size < 2:
-        return np.zeros(0)
-    theta = motion_axis(D) if axis is None else axis
-    p = (D * np.exp(-1j * theta)).real
-    i = np.flatnonzero(np.signbit(p[:-1]) != np.signbit(p[1:]))
-    f = p[i] / (p[i] - p[i + 1])
-    return t_start + (i + 0.5 + f) * period
-
-
 def turn_times(pm: PeriodMap, t_end: float, v1_0: float = 0.0, psi_0: float = 0.0,
                axis: float | None = None) -> np.ndarray:
     """Turn times up to t_end by the definition, from the exact per-period displacements.
@@ -278,7 +252,7 @@ def turn_times(pm: PeriodMap, t_end: float, v1_0: float = 0.0, psi_0: float = 0.
     _check_frictionless(pm)
     n_periods = int(math.floor(t_end / pm.period + 1e-12))
     D = period_displacements(pm, n_periods, v1_0, psi_0)
-    return _turns_of_displacements(D, pm.period, axis)
+    return turns_of_displacements(D, pm.period, axis)
 
 
 def predict_turn_times(pm: PeriodMap, t_end: float, v1_0: float = 0.0, psi_0: float = 0.0,

@@ -44,6 +44,7 @@ from scipy.integrate import solve_ivp
 from scipy.optimize import brentq
 
 from ..control import Control
+from ..engines.skidding import normal_loads as loads_of_floor
 from ..errors import InvalidParameterError
 from ..hinge_control import is_torque_control
 from ..model import Model, kinematics
@@ -312,14 +313,12 @@ def floor_of_scenario(scenario: Scenario) -> tuple[float, tuple[float, float]]:
         InvalidParameterError: a scenario without a floor, or loads from gravity without
             physical parameters.
     """
-    from ..engines.skidding import normal_loads
-
     if scenario.floor is None:
         raise InvalidParameterError(
             f"the slip check needs a floor, and the scenario {scenario.label!r} has none: give "
             "it one (scenario.replace(floor=Coulomb(mu, gravity=9.81)); rollerracer slip --mu)"
         )
-    return scenario.floor.mu, normal_loads(scenario.floor, scenario.physical)
+    return scenario.floor.mu, loads_of_floor(scenario.floor, scenario.physical)
 
 
 def _scenario_run(scenario: Scenario, samples: int | None, rtol: float,

@@ -16,8 +16,8 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from ..analysis import turn_times_from_positions
 from ..errors import InvalidParameterError
+from ..model.turns import turns_of_run
 from ..presets import preset
 from ..simulation import simulate
 
@@ -128,29 +128,15 @@ def panel_spec(name: str) -> PanelSpec:
 
 
 def find_turns(traj: Trajectory, period: float | None = None) -> np.ndarray:
-    """Turning times of the hinge P along a trajectory.
-
-    The position of P is taken at the period starts t = nT (interpolated linearly between the
-    samples, exact when ``traj.t`` contains them), and d_n = P((n+1)T) - P(nT) is the
-    displacement over period n. The mean direction of motion is the principal axis of the d_n
-    (the unit vector e maximising sum (d_n . e)^2: the line along which the racer travels; its
-    sign does not matter). The racer turns where d_n . e changes sign; the turning time is
-    where the line through (t_n + T/2, d_n . e) and the next point crosses zero. This is the
-    definition of :func:`rollerracer.analysis.turn_times_from_positions`, which is used.
+    """Turning times of the hinge P along a trajectory, by the definition of
+    :mod:`rollerracer.model.turns` (the one ``simulate`` records as ``turn`` events).
 
     Returns:
         The turning times, increasing (empty when it never turns, or when the run is shorter
         than three periods).
     """
     T = float(traj.control.period if period is None else period)
-    n = int(math.floor(traj.t[-1] / T + 1e-9))
-    if n < 3:
-        return np.empty(0)
-    starts = np.arange(n + 1) * T
-    z = np.interp(starts, traj.t, traj.x) + 1j * np.interp(starts, traj.t, traj.y)
-    if not np.any(np.diff(z)):
-        return np.empty(0)
-    return np.asarray(turn_times_from_positions(z, T), dtype=float)
+    return turns_of_run(traj.t, traj.x, traj.y, T, t_start=0.0)[0]
 
 
 @dataclass(frozen=True, eq=False)
