@@ -216,7 +216,9 @@ def _run_segment(scenario: Scenario, control: Any, initial: State, times: np.nda
     _check_finite(trajectory)
     if t0:
         events = [Event(e.t + t0, e.kind, e.detail) for e in trajectory.events]
-        trajectory = trajectory.replace(t=times, control=control, events=events)
+        # (a run that stopped early, at a singular angle, has fewer samples than asked)
+        trajectory = trajectory.replace(t=times[: trajectory.t.size], control=control,
+                                        events=events)  # fmt: skip
     return trajectory
 
 

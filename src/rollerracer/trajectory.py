@@ -218,7 +218,8 @@ EVENT_KINDS: Mapping[str, str] = types.MappingProxyType({
     "slip_onset": "the first time a wheel pair slips (detail: pair)",
     "turn": "the direction of travel along the motion's axis reverses (detail: axis, the "
             "angle of that axis; period, the gait's; see rollerracer.model.turns)",
-    "singular_stop": "the run stopped at a singular configuration, S1 = 0 (detail: phi)",
+    "singular_stop": "the run ended early at a singular configuration, S1 = 0 or m(phi) = 0 "
+                     "(detail: phi, why; the torque engine)",
     "decision": "a decision of a feedback control (detail: the control's)",
 })
 

@@ -104,3 +104,14 @@ def test_folding_torque_stops_with_one_line(capsys, config):
     code, _, err = run(capsys, "simulate", "--preset", "toy", "--config",
                        config(FOLDING_TORQUE), "--mu", 0.3, "--t-end", 5)  # fmt: skip
     assert_one_line_error(code, err, "singular angle")
+
+
+def test_folding_torque_without_a_floor_ends_with_a_note(capsys, config):
+    """Rolling (no --mu), the torque engine ends the run at the singular angle: exit 0, the
+    rows up to there, and one note on stderr that says where and why."""
+    code, out, err = run(capsys, "simulate", "--preset", "toy", "--config",
+                         config(FOLDING_TORQUE), "--t-end", 5)  # fmt: skip
+    assert code == 0 and "final:" in out
+    (note,) = err.splitlines()
+    assert note.startswith("rollerracer: note: the run stopped at t = ")
+    assert "S1 = c1 cos phi + c2 = 0" in note

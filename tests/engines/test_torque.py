@@ -121,3 +121,17 @@ def test_torque_control_where_an_angle_is_needed(fig3):
         rr.simulate(fig3.params, HarmonicTorque(1.0, 1.0), 10.0, engine="ode")
     with pytest.raises(RollerRacerError, match="needs a hinge torque control"):
         rr.simulate(fig3.params, fig3.control, 10.0, engine="torque")
+
+
+def test_a_folding_torque_ends_the_run_at_the_singular_angle():
+    """An open-loop torque folds the free hinge of toy until S1 = c1 cos phi + c2 = 0: the
+    run ends there with a singular_stop event (not an error, not a wrong motion). Reference:
+    the singular angle arccos(-c2/c1) of toy's lengths, in closed form."""
+    toy = rr.preset("toy")
+    p = toy.params
+    traj = rr.simulate(toy.physical, HarmonicTorque(amplitude=5.0, Omega=2 * math.pi), 5.0)
+    (stop,) = [e for e in traj.events if e.kind == "singular_stop"]
+    assert stop.detail["why"].startswith("S1")
+    assert stop.detail["phi"] == pytest.approx(math.acos(-p.c2 / p.c1), abs=1e-8)
+    assert traj.t[-1] < stop.t < 5.0  # the last sample lies before the stop
+    assert np.all(np.isfinite(traj.v1)) and np.all(np.abs(traj.phi) < stop.detail["phi"])

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import sys
 from pathlib import Path
 
 from ..engines import engine_names
@@ -114,6 +115,11 @@ def run(args: argparse.Namespace) -> int:
         },
         **budget_options(args),
     )
+    for stop in (e for e in traj.events if e.kind == "singular_stop"):
+        print(f"rollerracer: note: the run stopped at t = {format_number(stop.t)} before "
+              f"t_end: the hinge reached phi = {format_number(stop.detail['phi'])}, where "
+              f"{stop.detail['why']} (the knife-edge model breaks down there)",
+              file=sys.stderr)  # fmt: skip
     if args.out is not None:
         traj.save(args.out)  # labelled by simulate: provenance and unit system
         print(f"wrote {len(traj.t)} rows x {len(traj.columns)} columns to {args.out}")

@@ -427,8 +427,10 @@ def _check_regular(dyn: _Dynamics, t_old: float, t_new: float, dense, spacing: f
 
     There the two knife edges are parallel (the reactions of the sticking model are
     unbounded), and the velocities (v1, s1, s2) in which every mode is written no longer
-    determine the motion of the platforms, in every mode (as the "torque" engine, the run
-    stops with an error).  A prescribed angle is checked once, before the run.
+    determine the motion of the platforms, in every mode: the run stops with an error (the
+    rolling "torque" engine instead ends its trajectory there with a ``singular_stop``
+    event; the hybrid loop has no such early end yet).  A prescribed angle is checked once,
+    before the run.
     """
     n = max(1, int(math.ceil((t_new - t_old) / spacing)))
     ts = np.linspace(t_old, t_new, n + 1)

@@ -8,10 +8,12 @@ State (phi, phi', v1, psi, x, y), integrated with solve_ivp:
     psi' = omega,  x' = v1 cos psi - v2 sin psi,  y' = v1 sin psi + v2 cos psi
 
 with m, tau0 and (2.6) generated from the derivation (:mod:`rollerracer.model.hinge`).  The
-trajectory has the columns of the kinematic model plus the energy columns.  The run stops with
-an error where the knife edges become singular (S1 = c1 cos phi + c2 = 0) or the hinge inertia
-m(phi) is not positive (a sign change of S1 m between the ends of a step, located on the
-dense output).  Wheel angles are not integrated by this engine.
+trajectory has the columns of the kinematic model plus the energy columns.  The run stops
+where the knife edges become singular (S1 = c1 cos phi + c2 = 0) or the hinge inertia m(phi)
+is not positive (a sign change of S1 m between the ends of a step, located on the dense
+output): the trajectory ends at its last sample before that instant and carries a
+``singular_stop`` event (time, phi, which of the two).  Wheel angles are not integrated by
+this engine.
 
 Work budget (``max_steps``): the step budget of :mod:`.driver`, as the ode engine's (the
 steps the accuracy needs per period of the control, estimated before the run).
@@ -30,7 +32,7 @@ from ..errors import IntegrationError, InvalidParameterError
 from ..hinge_control import Servo, is_torque_control
 from ..model import kinematics
 from ..model.hinge import Hinge, driven_energy_columns, driven_rates
-from ..trajectory import Trajectory
+from ..trajectory import Event, Trajectory
 from .base import Engine, Problem, register_engine
 from .driver import DEFAULT_MAX_STEPS, StepBudget, estimate_steps, sample_dense
 from .ode import check_budget, check_solver_options
@@ -125,21 +127,23 @@ class Torque(Engine):
         out = np.empty((6, times.size))
         k = int(np.searchsorted(times, 0.0, side="right"))
         out[:, :k] = np.asarray(y0, dtype=float)[:, None]
+        events: list[Event] = []
         with np.errstate(over="ignore", invalid="ignore"):
             solver = _SOLVERS[self.method](rhs, 0.0, y0, t_end, rtol=self.rtol, atol=self.atol)
             before = float(singular(y0))
             for t_old, t, dense in budget.steps_of(solver):
                 after = float(singular(solver.y))
                 if before * after <= 0:
+                    # the model breaks down here: the run ends, and says where and why
                     t_hit = brentq(lambda s, f=dense: float(singular(f(s))), t_old, t)
-                    raise IntegrationError(
-                        f"the hinge reached a singular angle at t = {t_hit:.6g} (S1 = c1 cos "
-                        "phi + c2 = 0 or hinge inertia m(phi) = 0): the knife-edge model "
-                        "breaks down there"
-                    )
+                    k = sample_dense(out, times, k, np.nextafter(t_hit, -np.inf), dense)
+                    events.append(_singular_stop(t_hit, float(dense(t_hit)[0]), p, hinge))
+                    times, out = times[:k], out[:, :k]
+                    break
                 before = after
                 k = sample_dense(out, times, k, t, dense)
-            out[:, k:] = solver.y[:, None]
+            else:
+                out[:, k:] = solver.y[:, None]
             budget.absorb(solver)
         if not np.all(np.isfinite(out)):
             raise IntegrationError("integration produced non-finite values (overflow)")
@@ -154,9 +158,17 @@ class Torque(Engine):
             t=t, phi=phi, dphi=dphi, v1=v1, v2=kinematics.v2(omega, p.c1), omega=omega,
             psi=psi, x=x, y=y, lambda1=lambda1, lambda2=lambda2,
             extra=driven_energy_columns(model, control, t, phi, dphi, v1),
-            params=p, control=control, stats=stats,
+            params=p, control=control, stats=stats, events=events,
             info={"hinge": "torque-driven (phi is a coordinate)"},
         )  # fmt: skip
+
+
+def _singular_stop(t_hit: float, phi: float, p, hinge: Hinge) -> Event:
+    """The ``singular_stop`` event where the hinge reached S1 = 0 or m(phi) = 0."""
+    s1 = float(kinematics.S1(phi, p.c1, p.c2))
+    why = "S1 = c1 cos phi + c2 = 0" if abs(s1) <= 1e-6 * (abs(p.c1) + abs(p.c2)) \
+        else "the hinge inertia m(phi) = 0"
+    return Event(t_hit, "singular_stop", {"phi": phi, "why": why})
 
 
 def _hinge_rates(model, control, phi0: float, dphi0: float, v1: float) -> tuple[float, float]:
