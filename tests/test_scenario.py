@@ -115,3 +115,21 @@ def test_simulate_takes_the_problem_from_the_scenario_only():
     old = rr.simulate(fig3.params, fig3.control, 5.0, samples=11)  # the older call still runs
     new = rr.simulate(fig3.with_overrides({"t_end": 5.0}), samples=11)
     assert np.array_equal(old.x, new.x)
+
+
+@pytest.mark.parametrize("name", ["toy", "fig5", "servo_fig3"])
+def test_a_written_run_carries_its_whole_scenario(tmp_path, name):
+    """The CSV and NetCDF files of a run hold the scenario's TOML (physical table, floor and
+    all): loaded back it is the scenario that was run, so the file can be run again."""
+    import xarray as xr
+
+    from rollerracer.trajectory import csv_metadata
+
+    scenario = rr.preset(name).scenario
+    traj = rr.simulate(scenario.replace(t_end=min(scenario.t_end, 3.0)), samples=11)
+    csv, nc = traj.save(tmp_path / "run.csv"), traj.save(tmp_path / "run.nc")
+    from_csv = Scenario.loads(csv_metadata(csv)["scenario"])
+    with xr.open_dataset(nc, engine="scipy") as data:
+        from_nc = Scenario.loads(data.attrs["scenario"])
+    assert from_csv == from_nc == scenario.replace(t_end=min(scenario.t_end, 3.0))
+    assert (from_csv.physical is None) == (scenario.physical is None)

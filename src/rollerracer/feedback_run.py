@@ -107,7 +107,9 @@ def run_feedback(scenario: Scenario, times: np.ndarray,
     columns = {name: joined[name][keep] for name in joined.columns}
     info = {**joined.info, "decisions": len(decisions), "policy":
             getattr(feedback.policy, "__name__", repr(feedback.policy)),
-            "unit_system": scenario.units, "provenance": scenario.label}  # fmt: skip
+            "unit_system": scenario.units, "provenance": scenario.label,
+            # the problem as run: the realised schedule in place of the policy (code)
+            "scenario": scenario.replace(control=realised).dumps()}  # fmt: skip
     events = [*joined.events,
               *(Event(d.t, "decision", d.as_event_detail()) for d in decisions)]
     return Trajectory(params=joined.params, control=realised, info=info, events=events,

@@ -19,6 +19,7 @@ turning times of :mod:`rollerracer.model.turns`).
 
 from __future__ import annotations
 
+import contextlib
 from typing import Any
 
 import numpy as np
@@ -27,7 +28,7 @@ from numpy.typing import ArrayLike
 from ._validate import finite_float, integer_at_least
 from .controls import Feedback, PeriodicControl, shift_control
 from .engines import Engine, Problem, choose_engine, make_engine
-from .errors import IntegrationError, InvalidParameterError
+from .errors import ConfigError, IntegrationError, InvalidParameterError
 from .feedback_run import run_feedback
 from .model import Model
 from .model.turns import turns_of_run
@@ -190,6 +191,8 @@ def run_scenario(scenario: Scenario, *, engine: str | Engine = "auto",
     info = {**trajectory.info, "unit_system": scenario.units}
     if label:
         info["provenance"] = scenario.label
+        with contextlib.suppress(ConfigError):  # a duck-typed control has no TOML table
+            info["scenario"] = scenario.dumps()  # the whole problem: the file runs again
     return trajectory.replace(info=info)
 
 
