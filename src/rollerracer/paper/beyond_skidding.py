@@ -17,6 +17,7 @@ from ..friction import Coulomb
 from ..plotting.skidding import draw_skidding, draw_terminal_speed_map
 from ..presets import preset
 from ..simulation import simulate
+from ..units import unit
 
 __all__ = [
     "skidding_figure",
@@ -54,9 +55,9 @@ def skidding_figure(mu: float = 0.3, t_end: float | None = None, samples: int = 
     toy = preset("toy")
     t_end = toy.t_end if t_end is None else t_end
     floor = Coulomb(mu, gravity=9.81)
-    common = dict(samples=samples, **toy.initial)
-    ideal = simulate(toy.physical, toy.control, t_end, engine="ode", **common)
-    skid = simulate(toy.physical, toy.control, t_end, friction=floor, **common)
+    scenario = toy.scenario.replace(t_end=t_end)
+    ideal = simulate(scenario, engine="ode", samples=samples)
+    skid = simulate(scenario.replace(floor=floor), samples=samples)
     numbers = continued_run(toy.physical, toy.control, t_end, floor, **toy.initial).as_dict()
     for label, run in (("ideal", ideal), ("skidding", skid)):
         numbers[f"v1_mean_last_period_{label}"] = period_mean_v1(run, 1)
@@ -76,7 +77,9 @@ def terminal_speed_figure(
 
     toy = preset("toy")
     data = terminal_speed_map(toy.physical, toy.control.Omega, mus, alphas, periods=periods)
-    return draw_terminal_speed_map(data, title=map_title(data, periods)), data
+    speed_unit = unit("speed", toy.scenario.units)
+    return draw_terminal_speed_map(data, title=map_title(data, periods),
+                                   speed_unit=speed_unit), data
 
 
 def map_title(data: dict[str, Any], periods: int) -> str:

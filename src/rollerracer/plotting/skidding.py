@@ -15,6 +15,8 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from .figures import unit_label
+
 if TYPE_CHECKING:
     from matplotlib.figure import Figure
 
@@ -84,8 +86,8 @@ def draw_skidding(
                       f"t = {t0:.4g} (y exaggerated)", fontsize=9)  # fmt: skip
     ax_zoom.legend(loc="best", fontsize=8)
     for ax in (ax_full, ax_zoom):
-        ax.set_xlabel("x of the hinge P")
-        ax.set_ylabel("y of the hinge P")
+        ax.set_xlabel(unit_label("x of the hinge P", skid, "x"))
+        ax.set_ylabel(unit_label("y of the hinge P", skid, "y"))
         ax.grid(True, alpha=0.3)
     slipping = slip_mask(skid)
     ax_v.plot(ideal.t, ideal.v1, color="0.45", lw=1.0, label="ideal")
@@ -94,9 +96,9 @@ def draw_skidding(
               label="while a pair skids")  # fmt: skip
     first = skid.info.get("first_slip_t")
     if first is not None and np.isfinite(first):
-        ax_v.axvline(first, color="k", lw=0.8, ls=":", label=f"slip onset t = {first:.4g}")
-    ax_v.set_xlabel("t")
-    ax_v.set_ylabel(r"$v_1$")
+        ax_v.axvline(first, color="k", lw=0.8, ls=":", label=unit_label(f"slip onset t = {first:.4g}", skid, "t"))
+    ax_v.set_xlabel(unit_label("t", skid, "t"))
+    ax_v.set_ylabel(unit_label(r"$v_1$", skid, "v1"))
     ax_v.set_xlim(float(skid.t[0]), float(skid.t[-1]))
     ax_v.grid(True, alpha=0.3)
     ax_v.legend(loc="upper left", fontsize=8)
@@ -106,8 +108,9 @@ def draw_skidding(
 
 
 def draw_terminal_speed_map(data: dict[str, Any], fig: Figure | None = None, *,
-                            title: str | None = None) -> Figure:  # fmt: skip
-    """The terminal speed over (alpha, mu) as a coloured grid, each cell labelled."""
+                            title: str | None = None, speed_unit: str = "1") -> Figure:
+    """The terminal speed over (alpha, mu) as a coloured grid, each cell labelled (the speed
+    in ``speed_unit``: "m/s" for a physical racer, "1" for the paper's numbers)."""
     fig = _figure(fig, (6.4, 4.8))
     ax = fig.subplots()
     speed = np.array(data["terminal_speed"], dtype=float)
@@ -124,7 +127,8 @@ def draw_terminal_speed_map(data: dict[str, Any], fig: Figure | None = None, *,
     ax.set_yticks(np.arange(mus.size) + 0.5, [f"{m:g}" for m in mus])
     ax.set_xlabel(r"gait amplitude $\alpha$ (rad)")
     ax.set_ylabel(r"friction coefficient $\mu$")
-    fig.colorbar(mesh, ax=ax, label=r"terminal speed: period mean of $v_1$")
+    unit = "" if speed_unit == "1" else f" [{speed_unit}]"
+    fig.colorbar(mesh, ax=ax, label=rf"terminal speed: period mean of $v_1${unit}")
     if title:
         ax.set_title(title, fontsize=9)
     return fig
