@@ -96,7 +96,8 @@ def draw_skidding(
               label="while a pair skids")  # fmt: skip
     first = skid.info.get("first_slip_t")
     if first is not None and np.isfinite(first):
-        ax_v.axvline(first, color="k", lw=0.8, ls=":", label=unit_label(f"slip onset t = {first:.4g}", skid, "t"))
+        ax_v.axvline(first, color="k", lw=0.8, ls=":",
+                     label=unit_label(f"slip onset t = {first:.4g}", skid, "t"))
     ax_v.set_xlabel(unit_label("t", skid, "t"))
     ax_v.set_ylabel(unit_label(r"$v_1$", skid, "v1"))
     ax_v.set_xlim(float(skid.t[0]), float(skid.t[-1]))
