@@ -103,7 +103,13 @@ GROUPS: tuple[SearchGroup, ...] = (
 class SearchSettings:
     """How much a search does: grid points and refinement steps of each 1-D search, how many
     best singles are paired, how many discrete readings get a free span, and the accuracy of
-    its runs (each panel's own engine, ``per_period`` samples per period)."""
+    its runs (``engine``, None for each panel's own; ``per_period`` samples per period).
+
+    The quick search runs the ``periodic`` engine (the period map and a quadrature of the
+    path per period: cheaper than the panels' ODE runs over the long viscous spans of Fig. 10
+    at equal accuracy; ``benchmarks/bench_reproduce.py`` measures the whole search); the
+    figures themselves stay the panels' own runs.
+    """
 
     grid: int
     refine: int
@@ -112,6 +118,7 @@ class SearchSettings:
     span_refits: int
     rtol: float = 1e-6
     per_period: int = 40
+    engine: str | None = None
 
     def to_dict(self) -> dict[str, Any]:
         return dict(self.__dict__)
@@ -119,7 +126,7 @@ class SearchSettings:
 
 SEARCH_MODES: dict[str, SearchSettings] = {
     "quick": SearchSettings(grid=5, refine=2, pairs=3, pair_refine=0, span_refits=2,
-                            rtol=1e-5),
+                            rtol=1e-5, engine="periodic"),
     "full": SearchSettings(grid=13, refine=10, pairs=5, pair_refine=4, span_refits=4),
 }
 
@@ -258,7 +265,7 @@ def measure_candidate(panel: str, overrides: Mapping[str, float], readings: Sequ
     """The readings of ``panel`` measured on its run under ``overrides``, at the accuracy of
     ``settings`` (keyed by :meth:`Reading.signature`)."""
     run = simulate_candidate(panel, overrides, rtol=settings.rtol, atol=settings.rtol * 1e-2,
-                             fine=False, per_period=settings.per_period)
+                             fine=False, per_period=settings.per_period, engine=settings.engine)
     return {r.signature(): measure(r, run) for r in readings if r.figure == panel}
 
 
