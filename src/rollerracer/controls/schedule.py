@@ -288,21 +288,18 @@ class Schedule(AngleControl):
 
     def dphi_bound(self) -> float | None:
         """max over the segments and blends of |φ'| (|s'| <= 15/8 per blend time)."""
-        bounds = [s.control.dphi_bound() for s in self.segments]
-        if any(b is None for b in bounds):
-            return None
-        best = max(bounds)
-        for k in range(1, len(self.segments)):
-            pair = self._pair_bounds(k)
-            if pair is None:
-                return None
-            width, d1, _ = pair
-            best = max(best, max(d1) + _DS_MAX / self._blend_of(k) * width)
-        return float(best)
+        return self._bound(lambda c: c.dphi_bound(), lambda tau, width, d1, d2:
+                           max(d1) + _DS_MAX / tau * width)
 
     def ddphi_bound(self) -> float | None:
         """max over the segments and blends of |φ''| (|s''| <= 10/√3 per blend time²)."""
-        bounds = [s.control.ddphi_bound() for s in self.segments]
+        return self._bound(lambda c: c.ddphi_bound(), lambda tau, width, d1, d2:
+                           max(d2) + 2 * _DS_MAX / tau * sum(d1) + _DDS_MAX / tau**2 * width)
+
+    def _bound(self, of_segment, of_blend) -> float | None:
+        """The largest of the segments' bounds (``of_segment(control)``) and the blends'
+        (``of_blend(tau, width, d1, d2)`` from :meth:`_pair_bounds`); None if one is unknown."""
+        bounds = [of_segment(s.control) for s in self.segments]
         if any(b is None for b in bounds):
             return None
         best = max(bounds)
@@ -310,9 +307,7 @@ class Schedule(AngleControl):
             pair = self._pair_bounds(k)
             if pair is None:
                 return None
-            width, d1, d2 = pair
-            tau = self._blend_of(k)
-            best = max(best, max(d2) + 2 * _DS_MAX / tau * sum(d1) + _DDS_MAX / tau**2 * width)
+            best = max(best, of_blend(self._blend_of(k), *pair))
         return float(best)
 
     @property
