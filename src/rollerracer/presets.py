@@ -28,7 +28,6 @@ from __future__ import annotations
 import dataclasses
 import functools
 import re
-import types
 from collections.abc import Mapping
 from dataclasses import dataclass
 from importlib import resources
@@ -38,8 +37,7 @@ from .controls import flat_control_keys
 from .errors import ConfigError
 from .io import INITIAL_KEYS, PARAM_KEYS, PHYSICAL_KEYS, loads_config, validate_config
 from .params import PhysicalParams, ReducedParams
-from .scenario import FLOOR_OVERRIDE_KEYS, Provenance, Scenario
-from .state import State
+from .scenario import FLOOR_OVERRIDE_KEYS, Provenance, Scenario, ScenarioView
 
 __all__ = [
     "Preset",
@@ -65,7 +63,7 @@ def override_keys(control: Any, physical: bool = False) -> tuple[str, ...]:
 
 
 @dataclass(frozen=True)
-class Preset:
+class Preset(ScenarioView):
     """A named scenario with its source: metadata plus a :class:`~rollerracer.Scenario`.
 
     Attributes:
@@ -91,46 +89,6 @@ class Preset:
         if not isinstance(self.scenario, Scenario):
             raise ConfigError(f"preset {self.name!r}: scenario must be a Scenario, got "
                               f"{self.scenario!r}")  # fmt: skip
-
-    @property
-    def params(self) -> ReducedParams:
-        """The reduced parameters."""
-        return self.scenario.params
-
-    @property
-    def physical(self) -> PhysicalParams | None:
-        """The physical parameters when the preset gives them, else None."""
-        return self.scenario.physical
-
-    @property
-    def control(self) -> Any:
-        """The hinge control."""
-        return self.scenario.control
-
-    @property
-    def initial(self) -> Mapping[str, float]:
-        """Read-only ``[initial]`` table (v1_0, psi_0, x_0, y_0, and phi_0, dphi_0 if given)."""
-        return types.MappingProxyType(self.scenario.initial)
-
-    @property
-    def state(self) -> State:
-        """The initial state."""
-        return self.scenario.state
-
-    @property
-    def t_end(self) -> float:
-        """End of the time span."""
-        return self.scenario.t_end
-
-    @property
-    def floor(self):
-        """The Coulomb law of the floor, or None."""
-        return self.scenario.floor
-
-    @property
-    def units(self) -> str:
-        """"SI" or "dimensionless"."""
-        return self.scenario.units
 
     @property
     def simulation_params(self) -> ReducedParams | PhysicalParams:

@@ -43,6 +43,7 @@ from __future__ import annotations
 import dataclasses
 import math
 import os
+import types
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -75,7 +76,7 @@ from .params import PhysicalParams, ReducedParams
 from .state import State
 from .units import check_unit_system
 
-__all__ = ["Scenario", "Provenance", "FLOOR_OVERRIDE_KEYS"]
+__all__ = ["Scenario", "ScenarioView", "Provenance", "FLOOR_OVERRIDE_KEYS"]
 
 #: the flat ``--set`` keys of the floor: mu, the two normal loads and the gravity
 FLOOR_OVERRIDE_KEYS: tuple[str, ...] = ("mu", "N1", "N2", "gravity")
@@ -487,3 +488,51 @@ def _floor_with(floor: Coulomb | None, changes: Mapping[str, Any]) -> Coulomb:
     if loads is not None and "gravity" not in changes:
         return Coulomb(mu, normal_loads=tuple(loads))
     return Coulomb(mu, gravity=9.81 if gravity is None else gravity)
+
+
+class ScenarioView:
+    """The problem's fields read through an object that holds a ``scenario`` (a
+    :class:`~rollerracer.presets.Preset`, a study's point): written once, so each holder is
+    metadata around one :class:`Scenario` and never a second shape of the problem."""
+
+    scenario: Scenario
+
+    @property
+    def params(self) -> ReducedParams:
+        """The reduced parameters."""
+        return self.scenario.params
+
+    @property
+    def physical(self) -> PhysicalParams | None:
+        """The physical parameters when given, else None."""
+        return self.scenario.physical
+
+    @property
+    def control(self) -> Any:
+        """The hinge control."""
+        return self.scenario.control
+
+    @property
+    def initial(self) -> Mapping[str, float]:
+        """Read-only ``[initial]`` table (v1_0, psi_0, x_0, y_0, and phi_0, dphi_0 if given)."""
+        return types.MappingProxyType(self.scenario.initial)
+
+    @property
+    def state(self) -> State:
+        """The initial state."""
+        return self.scenario.state
+
+    @property
+    def t_end(self) -> float:
+        """End of the time span."""
+        return self.scenario.t_end
+
+    @property
+    def floor(self) -> Coulomb | None:
+        """The Coulomb law of the floor, or None."""
+        return self.scenario.floor
+
+    @property
+    def units(self) -> str:
+        """"SI" or "dimensionless"."""
+        return self.scenario.units

@@ -20,10 +20,8 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from .._validate import integer_at_least
-from ..control import Control
 from ..errors import ConfigError
-from ..params import PhysicalParams, ReducedParams
-from ..scenario import Scenario
+from ..scenario import Scenario, ScenarioView
 
 __all__ = [
     "Point",
@@ -56,35 +54,13 @@ ERROR_CODES: dict[str, int] = {
 
 
 @dataclass(frozen=True)
-class Point:
-    """One parameter point of a study: its problem, a :class:`~rollerracer.scenario.Scenario`.
-
-    A thin view: the fields the groups read (``params``, ``control``, ``initial``, ``t_end``,
-    ``physical``) are the scenario's.  ``t_end`` is the study's default horizon; a group reads
-    its own from ``options``.
-    """
+class Point(ScenarioView):
+    """One parameter point of a study: its problem, a :class:`~rollerracer.scenario.Scenario`
+    (read through :class:`~rollerracer.scenario.ScenarioView`: ``params``, ``control``,
+    ``initial``, ``t_end``, ``physical``). ``t_end`` is the study's default horizon; a group
+    reads its own from ``options``."""
 
     scenario: Scenario
-
-    @property
-    def params(self) -> ReducedParams:
-        return self.scenario.params
-
-    @property
-    def physical(self) -> PhysicalParams | None:
-        return self.scenario.physical
-
-    @property
-    def control(self) -> Control:
-        return self.scenario.control
-
-    @property
-    def initial(self) -> dict[str, float]:
-        return self.scenario.initial
-
-    @property
-    def t_end(self) -> float:
-        return self.scenario.t_end
 
 
 @dataclass(frozen=True)
