@@ -218,12 +218,17 @@ FUZZ = dict(deadline=None, suppress_health_check=list(HealthCheck), derandomize=
 #: found by the thorough run: J2**2 of the hinge torque raised OverflowError (Python floats)
 _HUGE_J2 = dict(J1=1.0, J2=1e300, M=1.0, c1=1.0, c2=0.0, delta=0.0, eps=0.0, k1=0.0, k2=0.0,
                 b1=0.0, b2=0.0)
+#: found by the thorough run: J1**2 of the discriminant of P raised OverflowError
+_HUGE_J1 = {**_HUGE_J2, "J1": 1e300, "J2": 1.0}
 
 
 @settings(max_examples=200, **FUZZ)
 @given(**LIBRARY_CASE)
 @example(kind="analyze", params=_HUGE_J2, control={"kind": "harmonic", "alpha": 0.0,
                                                      "Omega": 1.0, "beta": 0.0},
+         t_end=1.0, v1_0=0.0)
+@example(kind="analyze", params=_HUGE_J1, control={"kind": "harmonic", "alpha": 0.0,
+                                                     "Omega": 1.0, "beta": 1.0},
          t_end=1.0, v1_0=0.0)
 def test_library_runs_or_raises_a_library_error(kind, params, control, t_end, v1_0):
     """simulate (both engines), analyze and slip_onset: a result or a RollerRacerError."""

@@ -82,7 +82,7 @@ OMEGA_CLASS_TOL = 1e-8
 def discriminant(params: ReducedParams) -> float:
     """J1 M (c1^2 - c2^2) - J1^2: the printed arctan form of P is real only when it is > 0."""
     p = params
-    return p.J1 * p.M * (p.c1**2 - p.c2**2) - p.J1**2
+    return p.J1 * (p.M * (p.c1**2 - p.c2**2) - p.J1)  # J1**2 would raise past 1e154
 
 
 def _quadratic(params: ReducedParams) -> tuple[float, float, float]:
