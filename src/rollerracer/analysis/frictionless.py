@@ -82,13 +82,14 @@ OMEGA_CLASS_TOL = 1e-8
 def discriminant(params: ReducedParams) -> float:
     """J1 M (c1^2 - c2^2) - J1^2: the printed arctan form of P is real only when it is > 0."""
     p = params
-    return p.J1 * (p.M * (p.c1**2 - p.c2**2) - p.J1)  # J1**2 would raise past 1e154
+    # products, not powers: a Python float's ** raises OverflowError (past 1e154), * gives inf
+    return p.J1 * (p.M * (p.c1 * p.c1 - p.c2 * p.c2) - p.J1)
 
 
 def _quadratic(params: ReducedParams) -> tuple[float, float, float]:
     """(a, b, c) with J1 sin^2 phi + M S1^2 = a u^2 + b u + c, u = cos phi."""
     p = params
-    return p.M * p.c1**2 - p.J1, 2.0 * p.M * p.c1 * p.c2, p.J1 + p.M * p.c2**2
+    return p.M * p.c1 * p.c1 - p.J1, 2.0 * p.M * p.c1 * p.c2, p.J1 + p.M * p.c2 * p.c2
 
 
 def _I_difference(params: ReducedParams, u: np.ndarray, u0: float) -> np.ndarray:
