@@ -25,7 +25,7 @@ LAYERS: tuple[tuple[str, ...], ...] = (
     ("trajectory",),
     ("engines",),
     ("simulation", "feedback_run"),
-    ("analysis",),
+    ("analysis", "export"),
     ("plotting", "studies"),
     ("paper",),
     ("explorer",),
