@@ -548,6 +548,7 @@ _outs = {  # file names, ordinary and not, per command ({tmp}: a fresh folder pe
     "plot": ["p.png", "p.svg", "p.txt", "n" * 300 + ".png"],
     "animate": ["a.gif", "a.mp4", "a.avi", "n" * 300 + ".gif"],
     "optimize": ["best.toml", "missing/best.toml"],
+    "export": ["r.xml", "r.txt", "missing/r.xml", "n" * 300 + ".xml"],
 }
 
 
@@ -586,6 +587,8 @@ COMMAND_CASES = st.one_of(
           _opt("--phi-max", st.floats(0.2, 1.0)), _opt("--s1-min", st.floats(0.05, 0.5)),
           _opt("--dphi-max", st.floats(0.2, 2.0)), _opt("--a0", st.floats(-0.3, 0.3)),
           _opt("--seed", st.integers(0, 10)), st.one_of(st.just([]), _out("optimize"))),
+    _argv("export", *_problem, _opt("--rate", st.sampled_from(["1", "1e9", "0", "nan"])),
+          _opt("--mu", st.floats(0.0, 1.0)), _out("export")),
     _argv("explore", _opt("--port", st.integers(0, 70000)), _opt("--preset", _presets),
           _opt("--engine", st.sampled_from(["periodic", "ode", "auto", "warp"])),
           st.just(["--no-browser"])),
