@@ -222,3 +222,14 @@ def test_mujoco_rolls_on_the_same_circle_within_one_percent():
     radius = _icr_radius(v.c1, v.c2, PHI0)
     assert _circle_radius(x, y) == pytest.approx(radius, rel=0.01)
     assert data.qpos[model.joint("hinge").qposadr[0]] == pytest.approx(PHI0, abs=1e-3)
+
+
+def test_the_velocimeters_read_the_lateral_velocities():
+    # the sensors at C1, C2 against MuJoCo's own site velocities along the platforms' normals
+    mujoco, model, data = _load(TOY.replace(state=State(v1=0.7)))
+    data.qvel[1] += 0.05  # a sideways kick: both pairs slide
+    mujoco.mj_forward(model, data)
+    for pair in ("1", "2"):
+        sensor = data.sensor(f"velocity{pair}").data
+        lateral = _lateral_velocity(mujoco, model, data, f"C{pair}", f"platform{pair}")
+        assert sensor[1] == pytest.approx(lateral, rel=1e-12) and abs(lateral) > 0.01

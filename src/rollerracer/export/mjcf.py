@@ -17,7 +17,10 @@ MuJoCo has no knife-edge constraint. The model here is what a MuJoCo user builds
 * the hinge driven by a position actuator ``hinge`` (a PD servo): the servo's kp, kd when the
   control is a :class:`~rollerracer.controls.Servo`, else a stiff default (:func:`hinge_gains`),
   or by a motor (the torque itself) for a torque control;
-* the keyframe ``initial``: the scenario's initial state with velocities on the constraints.
+* the keyframe ``initial``: the scenario's initial state with velocities on the constraints;
+* velocimeters ``velocity1``, ``velocity2`` at C1, C2 (sites of the same names; the site ``P``
+  is the hinge) in the platforms' frames: their y component is the wheel pair's lateral
+  velocity, which the knife edge would hold at 0.
 
 MuJoCo's wheels need mass where the package's are massless: each has :data:`WHEEL_MASS` (a thin
 disc); :func:`wheel_effect` bounds what they add. The roll and pitch moments of the platforms,
@@ -387,6 +390,9 @@ def mjcf(scenario: Scenario, options: Options = Options()) -> str:
             attributes["forcerange"] = _numbers(-control.torque_limit, control.torque_limit)
         _sub(actuator, "position", name="hinge", joint="hinge", **attributes)
 
+    sensor = _sub(root, "sensor")
+    for pair in ("1", "2"):  # in the site's (the platform's) frame: y is the lateral velocity
+        _sub(sensor, "velocimeter", name=f"velocity{pair}", site=f"C{pair}")
     state = initial_state(scenario, options)
     keyframe = _sub(root, "keyframe")
     _sub(keyframe, "key", name="initial", time="0", qpos=_numbers(*state["qpos"]),
