@@ -53,9 +53,12 @@ DEPART = 0.05  # relative difference of the period-end speed that counts as depa
 TIMESTEPS = (1e-2, 5e-3, 2e-3, 1e-3, 5e-4, 2e-4, 1e-4)
 QUICK_TIMESTEPS = (1e-2, 1e-3, 1e-4)
 INTEGRATORS = ("Euler", "implicitfast", "RK4")
-#: the search at dt = 1e-3 s: name -> changes of mjcf.Options (or "mu")
+#: the search at the smallest timestep: name -> changes of mjcf.Options (or "mu")
+STIFF = {"solref": (0.001, 1.0), "solimp": (0.99, 0.999, 0.001), "impratio": 10.0,
+         "noslip_iterations": 10}
 VARIANTS = {
     "default": {},
+    "solref 0.001": {"solref": (0.001, 1.0)},
     "solref 0.005": {"solref": (0.005, 1.0)},
     "solref 0.05": {"solref": (0.05, 1.0)},
     "solimp 0.99 0.999": {"solimp": (0.99, 0.999, 0.001)},
@@ -67,6 +70,8 @@ VARIANTS = {
     "mu 0.5": {"mu": 0.5},
     "mu 2": {"mu": 2.0},
     "servo 300 rad/s": {"hinge_frequency": 300.0},
+    "noslip 50": {"noslip_iterations": 50},
+    "stiffest (solref 0.001, solimp 0.99 0.999, impratio 10, noslip 10)": STIFF,
 }
 
 
@@ -209,12 +214,12 @@ def creep_summary(run):
     return [float(1e3 * np.mean(c[0])), float(1e3 * np.mean(c[1]))]
 
 
-def search(scenario, ref, horizon, integrator):
+def search(scenario, ref, horizon, integrator, dt):
     rows = []
     for name, changes in VARIANTS.items():
         changes = dict(changes)
         mu = changes.pop("mu", None)
-        options = mjcf.Options(timestep=1e-3, integrator=integrator, **changes)
+        options = mjcf.Options(timestep=dt, integrator=integrator, **changes)
         run = mujoco_run(scenario, horizon, options, mu=mu)
         rows.append({"variant": name, **errors(run, ref), "cpu": run["cpu"],
                      "creep": creep_summary(run)})  # fmt: skip
@@ -232,21 +237,44 @@ def package_costs(scenario, ref, horizon):
     return rows
 
 
-def matched(mujoco_rows, package_rows):
-    """For each MuJoCo run: the cheapest package run with a path error at most MuJoCo's."""
+def chosen_rows(rows):
+    """Per integrator and settings: the run at the smallest timestep (converged), the one of
+    least error, and the cheapest whose error is within 10 % of the converged one."""
     out = []
-    for row in mujoco_rows:
+    for key in sorted({(r["integrator"], r.get("settings", "default")) for r in rows}):
+        group = [r for r in rows if (r["integrator"], r.get("settings", "default")) == key
+                 and math.isfinite(r["path"])]
+        if not group:
+            continue
+        converged = min(group, key=lambda r: r["dt"])
+        near = max((r for r in group if abs(r["path"] - converged["path"])
+                    <= 0.1 * converged["path"]), key=lambda r: r["dt"])  # fmt: skip
+        picks = {}
+        for label, pick in (("converged (smallest dt)", converged),
+                            ("least error", min(group, key=lambda r: r["path"])),
+                            ("cheapest near converged", near)):  # fmt: skip
+            picks.setdefault(id(pick), (pick, []))[1].append(label)
+        out += [dict(pick, pick=" / ".join(labels)) for pick, labels in picks.values()]
+    return out
+
+
+def matched(mujoco_rows, package_rows):
+    """For the chosen MuJoCo runs: the cheapest package run with a path error at most MuJoCo's."""
+    out = []
+    for row in chosen_rows(mujoco_rows):
         if not math.isfinite(row["path"]):
             continue
         for engine in ("ode", "periodic"):
             fit = [p for p in package_rows if p["engine"] == engine and p["path"] <= row["path"]]
             if fit:
                 best = min(fit, key=lambda p: p["cpu"])
-                out.append({"mujoco": f"{row.get('integrator', '')} dt {row['dt']:.0e}",
+                out.append({"mujoco": f"{row['integrator']}, {row.get('settings', 'default')}, "
+                                      f"dt {row['dt']:.0e}",
                             "mujoco_path": row["path"], "mujoco_cpu": row["cpu"],
                             "engine": engine, "rtol": best["rtol"], "package_path": best["path"],
                             "package_cpu": best["cpu"],
-                            "ratio": row["cpu"] / max(best["cpu"], 1e-9)})  # fmt: skip
+                            "ratio": row["cpu"] / max(best["cpu"], 1e-9),
+                            "pick": row["pick"]})  # fmt: skip
     return out
 
 
@@ -275,21 +303,28 @@ def main() -> None:
 
     print("timestep x integrator, default settings ...", flush=True)
     results["sweep"] = sweep(toy, ref, horizon, timesteps, INTEGRATORS, mjcf.Options())
-    at_1e3 = [r for r in results["sweep"] if r["dt"] == 1e-3 and math.isfinite(r["path"])]
-    integrator = min(at_1e3, key=lambda r: r["path"])["integrator"]
-    results["best_integrator"] = integrator
-    print(f"search at dt = 1e-3 s ({integrator}) ...", flush=True)
-    results["search"] = search(toy, ref, horizon, integrator)
+    # the search compares models, not timesteps: at the smallest timestep, where the
+    # integrators agree, with the cheapest one whose error there is within 10 % of the median
+    finest = min(timesteps)
+    rows = [r for r in results["sweep"] if r["dt"] == finest and math.isfinite(r["path"])]
+    median = float(np.median([r["path"] for r in rows]))
+    integrator = min((r for r in rows if abs(r["path"] - median) <= 0.1 * median),
+                     key=lambda r: r["cpu"])["integrator"]
+    results["best_integrator"], results["search_dt"] = integrator, finest
+    print(f"search at dt = {finest:g} s ({integrator}) ...", flush=True)
+    results["search"] = search(toy, ref, horizon, integrator, finest)
     finite = [r for r in results["search"] if math.isfinite(r["path"])]
     best = min(finite, key=lambda r: r["path"])
     results["best_variant"] = best["variant"]
     best_changes = dict(VARIANTS[best["variant"]])
     best_mu = best_changes.pop("mu", None)
-    best_options = mjcf.Options(integrator=integrator, **best_changes)
-    print(f"timesteps, best setting ({integrator}, {best['variant']}) ...", flush=True)
+    best_options = mjcf.Options(**best_changes)
+    print(f"timesteps, best setting ({best['variant']}) ...", flush=True)
     results["sweep_best"] = sweep(toy if best_mu is None else toy.replace(
         floor=Coulomb(mu=best_mu, gravity=mjcf.DEFAULT_GRAVITY)), ref, horizon, timesteps,
-        (integrator,), best_options)  # fmt: skip
+        INTEGRATORS, best_options)  # fmt: skip
+    for row in results["sweep_best"]:
+        row["settings"] = best["variant"]
 
     print("package engines over their tolerances ...", flush=True)
     results["package"] = package_costs(toy, ref, horizon)
@@ -314,7 +349,8 @@ def main() -> None:
     plain = mjcf.Options(integrator=integrator)
     for label, mu, options in (("mu 1 (default), dt 1e-3", None, plain),
                                ("mu 2, dt 1e-3", 2.0, plain),
-                               ("best, dt 1e-4", best_mu, best_options.replace(timestep=1e-4)),
+                               ("best, dt 1e-4", best_mu,
+                                best_options.replace(timestep=1e-4, integrator=integrator)),
                                ("mu 0.3, dt 1e-3", 0.3, plain)):  # fmt: skip
         run = mujoco_run(toy, long_horizon, options, mu=mu)
         long_runs[label] = run
@@ -354,11 +390,23 @@ def main() -> None:
 # -- conclusions and tables ------------------------------------------------------------------
 def conclusions(r):
     lines = []
-    best = min((row for row in r["sweep"] + r["sweep_best"] if math.isfinite(row["path"])),
-               key=lambda row: row["path"])  # fmt: skip
+    finest_dt = min(row["dt"] for row in r["sweep"])
+    best = min((row for row in r["sweep"] + r["sweep_best"] if row["dt"] == finest_dt
+                and math.isfinite(row["path"])), key=lambda row: row["path"])  # fmt: skip
+    converged = {i: min((x for x in r["sweep"] if x["integrator"] == i), key=lambda x: x["dt"])
+                 for i in INTEGRATORS}  # fmt: skip
+    finest = min(r["sweep"], key=lambda x: x["dt"])["dt"]
+    values = [converged[i]["path"] for i in INTEGRATORS]
     lines.append(
-        f"Smallest path error of MuJoCo: {best['path']:.2e} of the path length "
-        f"({best['integrator']}, dt = {best['dt']:g} s); speed error {best['speed']:.2e}, "
+        f"At dt = {finest:g} s the three integrators give path errors "
+        + ", ".join(f"{converged[i]['path']:.2e} ({i})" for i in INTEGRATORS)
+        + (f": within {100 * (max(values) / min(values) - 1):.0f} % of each other, so this is "
+           "MuJoCo's converged error with the default contacts, a modelling error and not a "
+           "timestep error." if max(values) < 1.5 * min(values) else "."))
+    lines.append(
+        f"Smallest converged path error of MuJoCo: {best['path']:.2e} of the path length "
+        f"({best['integrator']}, {best.get('settings', 'default contacts')}, dt = "
+        f"{best['dt']:g} s); speed error {best['speed']:.2e}, "
         f"heading error {best['heading']:.2e} rad over {r['horizon']:g} s.")
     for integrator in INTEGRATORS:
         rows = [row for row in r["sweep"] if row["integrator"] == integrator]
@@ -373,12 +421,28 @@ def conclusions(r):
             + ("it still converges with the timestep." if factor < 0.5 else
                "no longer a timestep error: what remains is the model's (soft contacts, "
                "servo, wheel mass)."))
+        least = min((row for row in rows if math.isfinite(row["path"])),
+                    key=lambda row: row["path"])
+        if least["path"] < 0.7 * fine["path"]:
+            lines.append(
+                f"{integrator}'s smaller error at dt = {least['dt']:g} s ({least['path']:.2e}) "
+                "does not persist as dt shrinks: the timestep's error (the implicit damping of "
+                "implicitfast) cancels part of the contacts' loss there.")
     unstable = [f"{row['integrator']} at dt = {row['dt']:g} s" for row in r["sweep"]
                 if not math.isfinite(row["path"]) or row["path"] > 0.5]
     if unstable:
         lines.append("Unusable (unstable or a path error above 50 %): " + ", ".join(unstable) + ".")
-    lines.append(f"Best integrator at dt = 1e-3 s: {r['best_integrator']}; best contact setting "
-                 f"of the search there: {r['best_variant']}.")
+    search = {row["variant"]: row for row in r["search"]}
+    lines.append(
+        f"Search at dt = {r['search_dt']:g} s ({r['best_integrator']}): best setting "
+        f"{r['best_variant']}, path error {search[r['best_variant']]['path']:.2e} against "
+        f"{search['default']['path']:.2e} with MuJoCo's defaults; the friction coefficient "
+        + ("does not matter while the forces stay inside the cone (mu 0.5, 1, 2 agree to 1 %)"
+           if abs(search["mu 0.5"]["path"] / search["mu 2"]["path"] - 1) < 0.01
+           else "matters") + "; torsional friction (condim 4) multiplies the error by "
+        f"{search['condim 4, torsional 0.01']['path'] / search['default']['path']:.0f}, "
+        f"rolling friction (condim 6) by "
+        f"{search['condim 6, rolling 1e-3']['path'] / search['default']['path']:.0f}.")
     s = r["servo"]
     near = min(s["rows"], key=lambda row: row["dt"])
     lines.append(
@@ -409,13 +473,20 @@ def conclusions(r):
         f"{long['skidding, static split']['loads'][0]:.1f} N, "
         f"{long['skidding, static split']['loads'][1]:.1f} N); the ideal racer reaches "
         f"{t['exact_end']:.3g} m/s.")
-    if r["matched"]:
-        m = min(r["matched"], key=lambda row: row["mujoco_path"])
-        lines.append(
-            f"At MuJoCo's best accuracy ({m['mujoco']}, path error {m['mujoco_path']:.2e}, "
-            f"{m['mujoco_cpu']:.2f} s CPU) the package's {m['engine']} engine at rtol "
-            f"{m['rtol']:g} is more accurate ({m['package_path']:.2e}) in {m['package_cpu']:.3f} s:"
-            f" {m['ratio']:.0f}x less CPU.")
+    for engine in ("ode", "periodic"):
+        # per MuJoCo configuration: its cheapest run within 10 % of its converged error
+        cheapest = {m["mujoco"]: m for m in r["matched"]
+                    if m["engine"] == engine and "cheapest near converged" in m["pick"]}
+        if cheapest:
+            ratios = [m["ratio"] for m in cheapest.values()]
+            fastest = min(cheapest.values(), key=lambda m: m["mujoco_cpu"])
+            lines.append(
+                f"CPU at matched accuracy, the package's {engine} engine: MuJoCo's cheapest run "
+                f"at its converged accuracy takes {min(ratios):.1f}x to {max(ratios):.0f}x the "
+                f"CPU of the cheapest {engine} run at least as accurate (the fastest MuJoCo "
+                f"configuration, {fastest['mujoco']}: {fastest['mujoco_cpu']:.3f} s for path "
+                f"error {fastest['mujoco_path']:.2e}, against {fastest['package_cpu']:.3f} s at "
+                f"rtol {fastest['rtol']:g} for {fastest['package_path']:.2e}).")
     return lines
 
 
@@ -429,15 +500,17 @@ def markdown(r):
            f"(long runs {r['long_horizon']:g} s); errors are maxima over the run against the "
            "exact model (ODE rtol 1e-12): speed relative to max |v1|, heading in rad, path "
            "relative to the path length. CPU s of this process.", "",
-           "### Timestep and integrator (default contacts)", "",
+           "### Timestep and integrator (default contacts, then the best setting of the "
+           "search)", "",
            "| integrator | dt s | speed | heading | path | end m | CPU s | creep 1, 2 mm/period |",
            "|---|---|---|---|---|---|---|---|"]
-    for row in r["sweep"] + [dict(x, integrator=f"{x['integrator']} ({r['best_variant']})")
+    for row in r["sweep"] + [dict(x, integrator=f"{x['integrator']}, {r['best_variant']}")
                              for x in r["sweep_best"]]:
         out.append(f"| {row['integrator']} | {row['dt']:g} | {_e(row['speed'])} | "
                    f"{_e(row['heading'])} | {_e(row['path'])} | {_e(row['end'])} | "
                    f"{row['cpu']:.3f} | {row['creep'][0]:.3g}, {row['creep'][1]:.3g} |")
-    out += ["", f"### Contact and friction settings ({r['best_integrator']}, dt = 1e-3 s)", "",
+    out += ["", f"### Contact and friction settings ({r['best_integrator']}, dt = "
+            f"{r['search_dt']:g} s)", "",
             "| setting | speed | heading | path | CPU s | creep 1, 2 mm/period |",
             "|---|---|---|---|---|---|"]
     for row in r["search"]:
@@ -450,10 +523,11 @@ def markdown(r):
         out.append(f"| {row['engine']} | {row['rtol']:g} | {_e(row['speed'])} | "
                    f"{_e(row['heading'])} | {_e(row['path'])} | {row['cpu']:.3f} |")
     out += ["", "### CPU at matched accuracy (the cheapest package run at least as accurate)", "",
-            "| MuJoCo run | its path error | its CPU s | package engine, rtol | its path error | "
-            "its CPU s | ratio |", "|---|---|---|---|---|---|---|"]
+            "| MuJoCo run | which | its path error | its CPU s | package engine, rtol | "
+            "its path error | its CPU s | ratio |", "|---|---|---|---|---|---|---|---|"]
     for row in r["matched"]:
-        out.append(f"| {row['mujoco']} | {row['mujoco_path']:.2e} | {row['mujoco_cpu']:.3f} | "
+        out.append(f"| {row['mujoco']} | {row['pick']} | {row['mujoco_path']:.2e} | "
+                   f"{row['mujoco_cpu']:.3f} | "
                    f"{row['engine']}, {row['rtol']:g} | {row['package_path']:.2e} | "
                    f"{row['package_cpu']:.3f} | {row['ratio']:.0f}x |")
     s = r["servo"]
@@ -494,10 +568,13 @@ def plots(folder, r, long_ref, long_runs, skid):
                            (axes[1], "speed", "speed error / max |v1|")):  # fmt: skip
         series = [(f"{i}, default contacts", "o-", [x for x in r["sweep"] if x["integrator"] == i])
                   for i in INTEGRATORS]
-        series.append((f"{r['best_integrator']}, {r['best_variant']}", "s--", r["sweep_best"]))
+        series += [(f"{i}, {r['best_variant']}", "s--",
+                    [x for x in r["sweep_best"] if x["integrator"] == i]) for i in INTEGRATORS]
+        colours = {i: f"C{k}" for k, i in enumerate(INTEGRATORS)}
         for name, style, rows in series:
             ok = [x for x in rows if math.isfinite(x[key]) and x[key] < 1]
-            line, = ax.loglog([x["dt"] for x in ok], [x[key] for x in ok], style, label=name)
+            line, = ax.loglog([x["dt"] for x in ok], [x[key] for x in ok], style, label=name,
+                              color=colours[name.split(",")[0]], ms=4)
             bad = [x["dt"] for x in rows if not (math.isfinite(x[key]) and x[key] < 1)]
             ax.plot(bad, [1.0] * len(bad), "x", color=line.get_color(), ms=9, mew=2)
         for row in r["package"]:
