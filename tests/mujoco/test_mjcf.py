@@ -233,3 +233,24 @@ def test_the_velocimeters_read_the_lateral_velocities():
         sensor = data.sensor(f"velocity{pair}").data
         lateral = _lateral_velocity(mujoco, model, data, f"C{pair}", f"platform{pair}")
         assert sensor[1] == pytest.approx(lateral, rel=1e-12) and abs(lateral) > 0.01
+
+
+def test_the_gait_speeds_mujoco_up_as_it_speeds_up_the_exact_model():
+    # the whole export at once (masses, offsets, the hinge's sign, the actuator input): 5
+    # periods of the toy gait from rest; the exact model's speed after them is 5 times the
+    # gain per period of Proposition 1. MuJoCo creeps and loses a little (under 1 % here,
+    # benchmarks/bench_mujoco.py): a wrong sign or offset would change it by far more than 2 %
+    scenario = TOY.replace(t_end=5.0)
+    options = mjcf.Options(timestep=1e-3, integrator="Euler")
+    mujoco, model, data = _load(scenario, options)
+    steps = 5000
+    ctrl = mjcf.reference(scenario.control, (np.arange(steps) + 0.5) * 1e-3, options)
+    for value in ctrl:
+        data.ctrl[0] = value
+        mujoco.mj_step(model, data)
+    exact = rr.simulate(scenario, samples=2, engine="ode", rtol=1e-11)
+    psi = 2 * math.atan2(data.qpos[6], data.qpos[3])
+    v1 = data.qvel[0] * math.cos(psi) + data.qvel[1] * math.sin(psi)
+    assert exact.v1[-1] > 0.25  # the gait does speed the racer up
+    assert v1 == pytest.approx(exact.v1[-1], rel=0.02)
+    assert math.hypot(data.qpos[0] - exact.x[-1], data.qpos[1] - exact.y[-1]) < 0.02 * exact.x[-1]
