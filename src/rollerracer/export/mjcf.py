@@ -208,7 +208,9 @@ def hinge_gains(scenario: Scenario, options: Options = Options()) -> tuple[float
         return control.kp, control.kd
     if is_torque_control(control):
         return None
-    inertia = float(Hinge(Model(scenario.params)).inertia(control.centre))
+    centre = getattr(control, "centre", None)  # a duck-typed angle control may not say
+    centre = float(control.phi(0.0)) if centre is None else float(centre)
+    inertia = float(Hinge(Model(scenario.params)).inertia(centre))
     w = options.hinge_frequency
     return inertia * w**2, 2.0 * inertia * w
 
@@ -308,6 +310,8 @@ def _sub(parent: ET.Element, tag: str, **attributes: Any) -> ET.Element:
 
 
 def _floor_friction(scenario: Scenario) -> tuple[float, float]:
+    """(mu, g): the floor's, else the defaults (a floor of given normal loads has no g: MuJoCo's
+    loads come from its own masses under the default g)."""
     floor = scenario.floor
     mu = DEFAULT_FRICTION if floor is None else floor.mu
     gravity = floor.gravity if floor is not None and floor.gravity is not None \
@@ -327,11 +331,9 @@ def mjcf(scenario: Scenario, options: Options = Options()) -> str:
     friction = _numbers(mu, options.torsional, options.rolling)
     root = ET.Element("mujoco", model=f"rollerracer {scenario.label}")
     ET.SubElement(root, "compiler", angle="radian", autolimits="true", inertiafromgeom="false")
-    option = _sub(root, "option", timestep=repr(options.timestep), integrator=options.integrator,
-                  gravity=_numbers(0, 0, -gravity), cone=options.cone,
-                  impratio=repr(options.impratio),
-                  noslip_iterations=options.noslip_iterations)  # fmt: skip
-    del option
+    _sub(root, "option", timestep=repr(options.timestep), integrator=options.integrator,
+         gravity=_numbers(0, 0, -gravity), cone=options.cone, impratio=repr(options.impratio),
+         noslip_iterations=options.noslip_iterations)  # fmt: skip
     default = _sub(root, "default")
     _sub(default, "geom", contype=0, conaffinity=0, rgba="0.6 0.6 0.7 1")
     wheel_class = _sub(default, "default", **{"class": "wheel"})
