@@ -41,8 +41,11 @@ def test_ci_runs_the_readme_test_command():
 
 
 def test_version_and_entry_point_match_pyproject():
+    # the version is written once, in _version.py; pyproject.toml reads it from there
     meta = tomllib.loads((ROOT / "pyproject.toml").read_text(encoding="utf-8"))
-    assert meta["project"]["version"] == rollerracer.__version__
+    assert "version" in meta["project"]["dynamic"]
+    assert meta["tool"]["setuptools"]["dynamic"]["version"] == {
+        "attr": "rollerracer._version.__version__"}
     assert meta["project"]["scripts"]["rollerracer"] == "rollerracer.cli:main"
 
 

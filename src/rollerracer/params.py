@@ -108,10 +108,13 @@ class ReducedParams:
     def from_mapping(cls, mapping: Mapping[str, Any]) -> ReducedParams:
         """Build from a mapping such as a TOML ``[params]`` table.
 
-        Raises:
-            ConfigError: unknown keys (the message lists the allowed ones) or missing
-                required keys.
-            InvalidParameterError: a value is out of range or not finite.
+        Raises
+        ------
+        ConfigError
+            unknown keys (the message lists the allowed ones) or missing
+            required keys.
+        InvalidParameterError
+            a value is out of range or not finite.
         """
         return _from_mapping(cls, mapping, "parameter")
 

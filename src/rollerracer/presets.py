@@ -68,17 +68,23 @@ def override_keys(control: Any, physical: bool = False) -> tuple[str, ...]:
 class Preset:
     """A named scenario with its source: metadata plus a :class:`~rollerracer.Scenario`.
 
-    Attributes:
-        name: short name (``fig3`` ...), the file name of the preset.
-        figure: the figure panel it reproduces (``"Fig. 3"``).
-        source: citation of the figure and its caption.
-        description: one line on what the run shows.
-        scenario: the problem itself (vehicle, control, state, horizon, floor, units,
-            provenance).
-
     The scenario's fields read through as before: ``params`` (reduced), ``physical`` (or
     None), ``control``, ``initial`` (the ``[initial]`` table), ``state``, ``t_end``,
     ``floor``, ``units``.
+
+    Attributes
+    ----------
+    name
+        short name (``fig3`` ...), the file name of the preset.
+    figure
+        the figure panel it reproduces (``"Fig. 3"``).
+    source
+        citation of the figure and its caption.
+    description
+        one line on what the run shows.
+    scenario
+        the problem itself (vehicle, control, state, horizon, floor, units,
+        provenance).
     """
 
     name: str
@@ -144,10 +150,13 @@ class Preset:
     def with_overrides(self, mapping: Mapping[str, Any]) -> Preset:
         """Apply flat ``--set``-style overrides such as ``{"alpha": 1.5, "t_end": 300}``.
 
-        Raises:
-            ConfigError: an unknown key; the message lists the allowed ones
-                (see :func:`override_keys`).
-            InvalidParameterError: a new value is invalid.
+        Raises
+        ------
+        ConfigError
+            an unknown key; the message lists the allowed ones
+            (see :func:`override_keys`).
+        InvalidParameterError
+            a new value is invalid.
         """
         return self.with_scenario(self.scenario.with_overrides(mapping))
 

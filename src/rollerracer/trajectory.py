@@ -347,20 +347,37 @@ class Trajectory:
     1-D with the same length. An optional column reads as ``traj.name`` (None when absent) or
     ``traj["name"]``.
 
-    Attributes:
-        t, phi, dphi, v1, v2, omega, psi, x, y, lambda1, lambda2: the columns (module doc).
-        extra: the optional columns present, by name.
-        params: the reduced parameters of the run.
-        control: the control of the run.
-        stats: what the run cost and how it was computed (read-only): ``engine``,
-            ``method``, ``rtol``, ``atol``, ``nfev`` always; the engines add ``steps``,
-            ``njev`` where known, ``budget`` (the budget that applied, by option name) and
-            ``estimate`` (the budget's estimate of the work, in the budget's units).
-        events: what happened, in time order (:class:`Event`).
-        engine, method, rtol, atol, nfev: read from ``stats`` (integration engine, method,
-            the tolerances asked for, right-hand-side or integrand evaluations).
-        info: further scalar metadata of the run (str, float or int values), e.g. which
-            assumed parameters a column depends on.
+    The required columns are the attributes t, phi, dphi, v1, v2, omega, psi, x, y, lambda1,
+    lambda2 (module doc).
+
+    Attributes
+    ----------
+    extra
+        the optional columns present, by name.
+    params
+        the reduced parameters of the run.
+    control
+        the control of the run.
+    stats
+        what the run cost and how it was computed (read-only): ``engine``,
+        ``method``, ``rtol``, ``atol``, ``nfev`` always; the engines add ``steps``,
+        ``njev`` where known, ``budget`` (the budget that applied, by option name) and
+        ``estimate`` (the budget's estimate of the work, in the budget's units).
+    events
+        what happened, in time order (:class:`Event`).
+    engine
+        read from ``stats`` as the next four: the integration engine.
+    method
+        the method of the engine.
+    rtol
+        the relative tolerance asked for.
+    atol
+        the absolute tolerance asked for.
+    nfev
+        right-hand-side or integrand evaluations.
+    info
+        further scalar metadata of the run (str, float or int values), e.g. which
+        assumed parameters a column depends on.
     """
 
     t: np.ndarray
@@ -503,7 +520,7 @@ class Trajectory:
 
         Lists (Fourier coefficients) and tables (a servo's reference) are given as JSON
         strings so every value is a scalar (NetCDF attributes take no dicts).
-        ``provenance`` comes from :attr:`info` (:meth:`with_provenance`), else says the run
+        ``provenance`` comes from ``info`` (:meth:`with_provenance`), else says the run
         was not labelled.
         """
         self.extra.resolve_all()  # a deferred group may add a note to info

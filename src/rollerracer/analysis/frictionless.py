@@ -137,11 +137,15 @@ def P_closed_form(params: ReducedParams, control: Control, t: ArrayLike) -> np.n
 class FrictionlessAnalysis:
     """Proposition 1 and the angular velocity classes, from the period map and closed forms.
 
-    Attributes:
-        period_map: the spectral one-period solution (see :mod:`.period_map`).
-        k: <B P> with P(0) = 1, computed from the closed form of P (independent of the period
-            map, whose Ib(T) equals -k T).
-        omega_tol: the relative tolerance of :attr:`omega_class`.
+    Attributes
+    ----------
+    period_map
+        the spectral one-period solution (see :mod:`.period_map`).
+    k
+        <B P> with P(0) = 1, computed from the closed form of P (independent of the period
+        map, whose Ib(T) equals -k T).
+    omega_tol
+        the relative tolerance of :attr:`omega_class`.
     """
 
     period_map: PeriodMap
@@ -214,7 +218,7 @@ class FrictionlessAnalysis:
 
     @property
     def G1_scale(self) -> float:
-        """The mean of |G1| over a period (the scale of the class test)."""
+        """The mean of ``|G1|`` over a period (the scale of the class test)."""
         pm = self.period_map
         s = np.linspace(0.0, self.period, 4096, endpoint=False)  # periodic: rectangle rule
         mean = float(np.mean(np.abs(pm.g(s) * np.exp(pm.Ia(s)))))

@@ -119,7 +119,7 @@ class PeriodicMotion:
 
     @property
     def drift_per_period(self) -> float:
-        """|d|: the distance covered between period starts on a straight drift."""
+        """``|d|``: the distance covered between period starts on a straight drift."""
         return math.hypot(*self.translation)
 
 
@@ -387,7 +387,7 @@ class TurningLaw:
 
     @property
     def speed_spacing(self) -> float:
-        """2 pi / |swing|: the asymptotic spacing of the turn speeds."""
+        """``2 pi / |swing|``: the asymptotic spacing of the turn speeds."""
         return 2.0 * math.pi / abs(self.swing)
 
     @property

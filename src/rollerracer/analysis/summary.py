@@ -89,45 +89,76 @@ DRIFT_FRACTION = 0.5
 class AnalysisResult:
     """The asymptotic quantities of one problem.  Keys of the other regime are None.
 
-    Common:
-        period: T of the control.  regime: "frictionless" or "viscous".  t_end: the horizon
-        of ``turn_times``.
-    Frictionless (section 3):
-        speed_gain_per_period: v1(t + T) - v1(t) at t = nT, = -k T.
-        mean_acceleration: lim v1(t)/t averaged over a period, = -k <1/P>.
-        mean_G1: <G1>, the period mean of (omega(t + T) - omega(t))/T.
-        omega_class: "oscillating" (<G1> = 0) or "growing".
-        k: <B P> with P(0) = 1.
-        turn_times: the turns (sign changes of the per-period displacement along the mean
-            direction of motion) up to t_end when the motion is "turning"; empty otherwise
-            (loops are no turns: see reversal_times).
-    Viscous (section 4):
-        floquet_multiplier: exp(-int_0^T Phi).
-        v1_periodic_at_phase0: Q(0).  v1_mean, v1_min, v1_max: of Q over a period.
-        convergence_time: when |v1 - Q| stays below CONVERGENCE_TOL from v1(0) = v1_0.
-        rotation_per_period, translation_per_period: the rigid motion of one period on the
-            attractor from phase 0 with psi = x = y = 0 (translation [dx, dy]).
-        circle_radius: radius of the circle of the period-start points (None: straight).
-        circle_centre: its centre for the run from the given initial state (None: straight).
-        drift_per_period: [dx, dy] in the fixed frame: the displacement per period that the
-            period starts of the run from the given initial state approach (straight drift,
-            the translation above turned by the limit heading at phase 0); [0, 0] on a circle.
-    Motion (module docstring):
-        motion: "directed", "turning" or "bounded".
-        motion_basis: one line on the numbers behind ``motion``.
-        reversal_times: sign changes of the per-period displacement along the mean direction
-            up to t_end (frictionless; the same as turn_times when the motion is turning).
-        motion_extent: largest distance of a period-start point from the start up to t_end
-            (frictionless).
-    Energy (:mod:`rollerracer.analysis.energy`):
-        energy: the hinge at the operating point -- peak and RMS torque, work, dissipated,
-            kinetic-energy gain, mean power, positive work, distance, cost of transport of one
-            period and its mean v1 -- and ``operating_point`` saying which: "attractor" (one
-            period on the attractor, friction), "terminal speed on a Coulomb floor mu=..."
-            (with ``floor``: the last period of the stick/slip run, and its ``speed_law``) or
-            "none (...)" (no friction: the first period, and the growth law
-            work_per_period(u) = slope u + intercept).
-    Inputs: params, control (as dicts), initial (v1_0, psi_0, x_0, y_0), t_end.
+    Attributes
+    ----------
+    period
+        T of the control.
+    regime
+        "frictionless" or "viscous".
+    t_end
+        the horizon of ``turn_times``.
+    speed_gain_per_period
+        (frictionless, section 3) v1(t + T) - v1(t) at t = nT, = -k T.
+    mean_acceleration
+        (frictionless) lim v1(t)/t averaged over a period, = -k <1/P>.
+    mean_G1
+        (frictionless) <G1>, the period mean of (omega(t + T) - omega(t))/T.
+    omega_class
+        (frictionless) "oscillating" (<G1> = 0) or "growing".
+    k
+        (frictionless) <B P> with P(0) = 1.
+    turn_times
+        (frictionless) the turns (sign changes of the per-period displacement along the mean
+        direction of motion) up to t_end when the motion is "turning"; empty otherwise
+        (loops are no turns: see reversal_times).
+    floquet_multiplier
+        (viscous, section 4) exp(-int_0^T Phi).
+    v1_periodic_at_phase0
+        (viscous) Q(0).
+    v1_mean
+        (viscous) the mean of Q over a period.
+    v1_min
+        (viscous) the minimum of Q over a period.
+    v1_max
+        (viscous) the maximum of Q over a period.
+    convergence_time
+        (viscous) when ``|v1 - Q|`` stays below CONVERGENCE_TOL from v1(0) = v1_0.
+    rotation_per_period
+        (viscous) the rotation of the rigid motion of one period on the attractor from
+        phase 0 with psi = x = y = 0.
+    translation_per_period
+        (viscous) its translation [dx, dy].
+    circle_radius
+        (viscous) radius of the circle of the period-start points (None: straight).
+    circle_centre
+        (viscous) its centre for the run from the given initial state (None: straight).
+    drift_per_period
+        (viscous) [dx, dy] in the fixed frame: the displacement per period that the period
+        starts of the run from the given initial state approach (straight drift, the
+        translation above turned by the limit heading at phase 0); [0, 0] on a circle.
+    motion
+        (module docstring) "directed", "turning" or "bounded".
+    motion_basis
+        one line on the numbers behind ``motion``.
+    reversal_times
+        sign changes of the per-period displacement along the mean direction up to t_end
+        (frictionless; the same as turn_times when the motion is turning).
+    motion_extent
+        largest distance of a period-start point from the start up to t_end (frictionless).
+    energy
+        (:mod:`rollerracer.analysis.energy`) the hinge at the operating point -- peak and RMS
+        torque, work, dissipated, kinetic-energy gain, mean power, positive work, distance,
+        cost of transport of one period and its mean v1 -- and ``operating_point`` saying
+        which: "attractor" (one period on the attractor, friction), "terminal speed on a
+        Coulomb floor mu=..." (with ``floor``: the last period of the stick/slip run, and its
+        ``speed_law``) or "none (...)" (no friction: the first period, and the growth law
+        work_per_period(u) = slope u + intercept).
+    params
+        the input parameters, as a dict.
+    control
+        the input control, as a dict.
+    initial
+        the initial state (v1_0, psi_0, x_0, y_0).
     """
 
     period: float

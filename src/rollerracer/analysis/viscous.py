@@ -134,10 +134,10 @@ class ViscousAnalysis:
                 * np.exp(n * pm.log_multiplier))
 
     def convergence_time(self, v1_0: float = 0.0, tol: float = 1e-8) -> float:
-        """The time after which |v1(t) - Q(t)| <= tol for ever (0 if it holds from the start).
+        """The time after which ``|v1(t) - Q(t)| <= tol`` for ever (0 if it holds from the start).
 
-        |v1 - Q| = |v1_0 - Q0| E(s) mu^n is not monotone within a period, so this is the
-        last time the envelope sup_{tau >= t} |v1(tau) - Q(tau)| equals ``tol``.
+        ``|v1 - Q| = |v1_0 - Q0| E(s) mu^n`` is not monotone within a period, so this is the
+        last time the envelope ``sup_{tau >= t} |v1(tau) - Q(tau)|`` equals ``tol``.
         """
         if not tol > 0:
             raise InvalidParameterError(f"tol must be > 0, got {tol!r}")

@@ -146,11 +146,11 @@ class AngleControl(ControlBase):
         return None
 
     def dphi_bound(self) -> float | None:
-        """K with |φ'(t)| <= K for all t; None if not known."""
+        """K with ``|φ'(t)| <= K`` for all t; None if not known."""
         return None
 
     def ddphi_bound(self) -> float | None:
-        """K with |φ''(t)| <= K for all t; None if not known."""
+        """K with ``|φ''(t)| <= K`` for all t; None if not known."""
         return None
 
     def exact_range(self) -> tuple[float, float, float] | None:

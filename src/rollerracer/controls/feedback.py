@@ -73,13 +73,19 @@ class Decision:
 class Feedback(ControlBase):
     """A gait chosen by ``policy`` at each decision instant (module docstring).
 
-    Attributes:
-        policy: ``policy(measurement) -> AngleControl | None`` (or ``TorqueControl | None``
-            when ``initial`` is a torque law: then the hinge's torque is what it decides).
-        initial: the gait (or torque law) run until the first decision.
-        every: the time between decisions (> 0); None: one period of the current gait.
-        blend: the blend time when the gait changes (see Schedule; None: its default).
-        max_decisions: the most decisions the run may take (a work budget).
+    Attributes
+    ----------
+    policy
+        ``policy(measurement) -> AngleControl | None`` (or ``TorqueControl | None``
+        when ``initial`` is a torque law: then the hinge's torque is what it decides).
+    initial
+        the gait (or torque law) run until the first decision.
+    every
+        the time between decisions (> 0); None: one period of the current gait.
+    blend
+        the blend time when the gait changes (see Schedule; None: its default).
+    max_decisions
+        the most decisions the run may take (a work budget).
     """
 
     kind = "feedback"

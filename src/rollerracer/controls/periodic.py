@@ -78,19 +78,19 @@ class Harmonic(PeriodicControl):
         return self.beta
 
     def exact_range(self) -> tuple[float, float, float]:
-        """φ attains exactly [beta - |alpha|, beta + |alpha|]."""
+        """φ attains exactly ``[beta - |alpha|, beta + |alpha|]``."""
         return self.beta, -abs(self.alpha), abs(self.alpha)
 
     def phi_bounds(self) -> tuple[float, float]:
-        """[beta - |alpha|, beta + |alpha|] (exact)."""
+        """``[beta - |alpha|, beta + |alpha|]`` (exact)."""
         return self.beta - abs(self.alpha), self.beta + abs(self.alpha)
 
     def dphi_bound(self) -> float:
-        """|alpha| Omega."""
+        """``|alpha| Omega``."""
         return abs(self.alpha) * self.Omega
 
     def ddphi_bound(self) -> float:
-        """|alpha| Omega**2."""
+        """``|alpha| Omega**2``."""
         return abs(self.alpha) * self.Omega**2
 
     def fourier(self) -> Fourier:
@@ -109,11 +109,17 @@ class Fourier(PeriodicControl):
 
     φ(t) = a0 + Σ_{n>=1} (cos[n-1] cos(nΩt) + sin[n-1] sin(nΩt)).
 
-    Attributes:
-        Omega: base angular frequency (> 0); the period is 2π/Omega.
-        a0: constant term (the mean angle).
-        cos, sin: coefficients of cos(nΩt) and sin(nΩt), n = 1, 2, ...; stored as tuples of
-            floats, possibly of different lengths.
+    Attributes
+    ----------
+    Omega
+        base angular frequency (> 0); the period is 2π/Omega.
+    a0
+        constant term (the mean angle).
+    cos
+        coefficients of cos(nΩt), n = 1, 2, ...; stored as a tuple of floats.
+    sin
+        coefficients of sin(nΩt), n = 1, 2, ...; a tuple of floats, possibly of another
+        length than ``cos``.
     """
 
     kind = "fourier"
@@ -187,7 +193,7 @@ class Fourier(PeriodicControl):
 
     def phi_bounds(self, samples: int = 4096) -> tuple[float, float]:
         """A rigorous enclosure of the range of φ: the extremes of ``samples`` values over a
-        period widened by K h²/8 (K the bound of |φ''|, h the spacing), the most φ can pass
+        period widened by K h²/8 (K the bound of ``|φ''|``, h the spacing), the most φ can pass
         a sampled value between two samples."""
         t = np.linspace(0.0, self.period, samples + 1)
         phi = self.phi(t)

@@ -133,10 +133,13 @@ def _smoothstep(u: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
 class Schedule(AngleControl):
     """Gait segments run one after the other, joined by C² blends (module docstring).
 
-    Attributes:
-        segments: the segments, in order (at least one).
-        blend: the blend time at each junction (> 0, at most the incoming segment's length);
-            None: half the incoming segment's length or period, the shorter.
+    Attributes
+    ----------
+    segments
+        the segments, in order (at least one).
+    blend
+        the blend time at each junction (> 0, at most the incoming segment's length);
+        None: half the incoming segment's length or period, the shorter.
     """
 
     kind = "schedule"
@@ -287,7 +290,7 @@ class Schedule(AngleControl):
         return width, d1, d2
 
     def dphi_bound(self) -> float | None:
-        """max over the segments and blends of |φ'| (|s'| <= 15/8 per blend time)."""
+        """max over the segments and blends of ``|φ'|`` (``|s'| <= 15/8`` per blend time)."""
         bounds = [s.control.dphi_bound() for s in self.segments]
         if any(b is None for b in bounds):
             return None
@@ -301,7 +304,7 @@ class Schedule(AngleControl):
         return float(best)
 
     def ddphi_bound(self) -> float | None:
-        """max over the segments and blends of |φ''| (|s''| <= 10/√3 per blend time²)."""
+        """max over the segments and blends of ``|φ''|`` (``|s''| <= 10/√3`` per blend time²)."""
         bounds = [s.control.ddphi_bound() for s in self.segments]
         if any(b is None for b in bounds):
             return None

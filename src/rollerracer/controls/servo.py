@@ -37,11 +37,16 @@ class Servo(TorqueControl):
 
     τ = clip(kp (φ_ref(t) - φ) + kd (φ_ref'(t) - φ'), -torque_limit, torque_limit).
 
-    Attributes:
-        reference: any angle control (:class:`~rollerracer.controls.Harmonic`, ...).
-        kp: stiffness (> 0).
-        kd: damping (>= 0).
-        torque_limit: the motor's largest |τ| (> 0; ``inf`` = unlimited).
+    Attributes
+    ----------
+    reference
+        any angle control (:class:`~rollerracer.controls.Harmonic`, ...).
+    kp
+        stiffness (> 0).
+    kd
+        damping (>= 0).
+    torque_limit
+        the motor's largest ``|τ|`` (> 0; ``inf`` = unlimited).
     """
 
     kind = "servo"

@@ -81,12 +81,16 @@ def check_solver_options(engine: Engine, methods: tuple[str, ...] = METHODS) -> 
 class ODE(Engine):
     """Adaptive Runge-Kutta (or implicit) integration of the full state with solve_ivp.
 
-    Options:
-        method: one of :data:`METHODS` (scipy's solvers of those names).
-        rtol, atol: the solver's local error tolerances (0 < rtol < 1, atol > 0).
-        max_steps: the step budget (an integer >= 1, default :data:`DEFAULT_MAX_STEPS`; see
-            :mod:`.driver`): a run whose estimate exceeds it is refused before it starts, one
-            that reaches it (or projects more than twice as much) stops with a BudgetError.
+    Parameters
+    ----------
+    method
+        one of :data:`METHODS` (scipy's solvers of those names).
+    rtol, atol
+        the solver's local error tolerances (0 < rtol < 1, atol > 0).
+    max_steps
+        the step budget (an integer >= 1, default :data:`DEFAULT_MAX_STEPS`; see
+        :mod:`.driver`): a run whose estimate exceeds it is refused before it starts, one
+        that reaches it (or projects more than twice as much) stops with a BudgetError.
     """
 
     method: str = "DOP853"

@@ -113,12 +113,16 @@ def _exclusive_cumsum(values: np.ndarray, start) -> np.ndarray:
 class Periodic(Engine):
     """The whole motion from one period's spectral solution (see the module docstring).
 
-    Options:
-        rtol: accuracy asked of the planar quadratures (see ``rtol_meaning``).
-        max_periods: the most periods of the control a run may span (default
-            :data:`DEFAULT_MAX_PERIODS`).
-        max_work: the most work units of the planar quadratures (default
-            :data:`DEFAULT_MAX_WORK`, about 20 s); both are checked before the run starts.
+    Parameters
+    ----------
+    rtol
+        accuracy asked of the planar quadratures (see ``rtol_meaning``).
+    max_periods
+        the most periods of the control a run may span (default
+        :data:`DEFAULT_MAX_PERIODS`).
+    max_work
+        the most work units of the planar quadratures (default
+        :data:`DEFAULT_MAX_WORK`, about 20 s); both are checked before the run starts.
     """
 
     rtol: float = 1e-10

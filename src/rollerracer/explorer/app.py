@@ -209,24 +209,37 @@ class Explorer(pn.viewable.Viewer):
     page inline; ``.servable()`` adds it to a ``panel serve`` app; ``rollerracer explore``
     serves one per browser session.
 
-    Args:
-        preset: the preset shown first.
-        engine: the engine selected first (:data:`.problem.ENGINES`).
-        **overrides: flat changes of the preset's scenario, any key of its
-            ``Scenario.override_keys()`` (``Explorer(preset="toy", m1=30, mu=0.3)``,
-            ``Explorer(preset="fig9", J1=10)``); the keys the page has no input for (t0, N1,
-            N2, gravity, phi_0, ...) stay in force until another preset is chosen.
+    Parameters
+    ----------
+    preset
+        the preset shown first.
+    engine
+        the engine selected first (:data:`.problem.ENGINES`).
+    **overrides
+        flat changes of the preset's scenario, any key of its
+        ``Scenario.override_keys()`` (``Explorer(preset="toy", m1=30, mu=0.3)``,
+        ``Explorer(preset="fig9", J1=10)``); the keys the page has no input for (t0, N1,
+        N2, gravity, phi_0, ...) stay in force until another preset is chosen.
 
-    Raises:
-        RollerRacerError: an unknown preset, engine or key (the message names it and lists
-            the allowed keys), or a value the library refuses.
+    Raises
+    ------
+    RollerRacerError
+        an unknown preset, engine or key (the message names it and lists
+        the allowed keys), or a value the library refuses.
 
-    Attributes (read-only, for scripts and tests):
-        problem: the problem of the result on the page (a validated Preset).
-        scenario: its :class:`~rollerracer.scenario.Scenario` (what was run).
-        trajectory: the trajectory on the page.
-        summary: the ``analyze`` result on the page, or None while it is computed.
-        error: the message of the last refused input, or "" after a good one.
+    Attributes
+    ----------
+    problem
+        (read-only, as the attributes below, for scripts and tests)
+        the problem of the result on the page (a validated Preset).
+    scenario
+        its :class:`~rollerracer.scenario.Scenario` (what was run).
+    trajectory
+        the trajectory on the page.
+    summary
+        the ``analyze`` result on the page, or None while it is computed.
+    error
+        the message of the last refused input, or "" after a good one.
     """
 
     def __init__(self, preset: str = "fig3", engine: str = pb.DEFAULT_ENGINE,

@@ -201,11 +201,12 @@ class Model:
 
         The control is periodic, so one period decides every run.  Refused:
 
-        * S1 = c1 cos(phi) + c2 vanishing (or |S1| below 1e-9 of |c1| + |c2|) anywhere: decided
-          on the range of phi over a period (:func:`phi_range`, exact for a harmonic control, a
-          rigorous enclosure refined until it decides for a Fourier series) against the zeros
-          of S1 (cos(phi) = -c2/c1), not by sampling alone (:class:`SingularControlError`);
-        * then J1 sin^2(phi) + M S1^2 >= M min|S1|^2 > 0 holds exactly (J1, M > 0); refused
+        * S1 = c1 cos(phi) + c2 vanishing (or ``|S1|`` below 1e-9 of ``|c1| + |c2|``)
+          anywhere: decided on the range of phi over a period (:func:`phi_range`, exact for a
+          harmonic control, a rigorous enclosure refined until it decides for a Fourier
+          series) against the zeros of S1 (cos(phi) = -c2/c1), not by sampling alone
+          (:class:`SingularControlError`);
+        * then ``J1 sin^2(phi) + M S1^2 >= M min|S1|^2 > 0`` holds exactly (J1, M > 0); refused
           only if that bound underflows to 0;
         * a period outside :data:`PERIOD_RANGE`, a Fourier series with more than
           :data:`MAX_HARMONICS` terms, and controls or

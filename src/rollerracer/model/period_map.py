@@ -265,7 +265,7 @@ class PeriodMap:
     # phase kappa that 24 nodes integrate to the tolerance (see panel_kappa), plus the number
     # of panels that resolves the non-oscillatory part alone (calibrated once at u = 0).
     def phase_rates(self) -> tuple[float, float]:
-        """(r1, r2): bounds of |K1'| = |g E| and |K2'| = |g E Ib + h| over a period."""
+        """(r1, r2): bounds of ``|K1'| = |g E|`` and ``|K2'| = |g E Ib + h|`` over a period."""
         return self._phase_rates
 
     @functools.cached_property

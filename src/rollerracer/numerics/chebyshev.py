@@ -59,7 +59,7 @@ def vandermonde(x: np.ndarray, terms: int) -> np.ndarray:
 
 
 def clenshaw(coef: np.ndarray, x) -> np.ndarray:
-    """sum_k coef[i, k] T_k(x) for every row i of ``coef`` at the points x: (rows, *x.shape).
+    """sum_k coef[i, k] T_k(x) for every row i of ``coef`` at the points x: ``(rows, *x.shape)``.
 
     numpy's recurrence (that of ``chebval``) run once on all rows: each row's values are
     bitwise those of ``chebval(x, coef[i])``; x may be complex.
@@ -80,8 +80,8 @@ def clenshaw(coef: np.ndarray, x) -> np.ndarray:
 
 
 def series_values(series: Sequence[Chebyshev], x) -> np.ndarray:
-    """The values of several Chebyshev series of one domain at the points x: (len(series),
-    *x.shape).
+    """The values of several Chebyshev series of one domain at the points x:
+    ``(len(series), *x.shape)``.
 
     :func:`clenshaw` on the stacked coefficients (the shorter series padded with zeros, which
     leave the recurrence exact): bitwise the values of each ``series[k](x)``, for one call.

@@ -41,19 +41,30 @@ __all__ = [
 class PanelSpec:
     """How one panel of the paper is run.
 
-    Attributes:
-        name: panel name (``fig3a`` ...), also the output file name.
-        preset: the preset with its parameters.
-        kind: ``"v1"``, ``"multipliers"``, ``"omega"``, ``"trajectory"`` or ``"fragments"``
-            (Fig. 5: fragment A, the start, and fragment B, around the turn).
-        t_end: end of the time span; None for the preset's.
-        per_period: output samples per period of the control.
-        turns: the number of turns the panel shows (Fig. 5: 1, Fig. 6: 2); the time span is
-            then chosen by the turning analysis: it ends half a leg after the last turn shown.
-        equal: equal axis scales (trajectory panels).
-        what: one line on what the panel shows.
-        extra: panel-specific numbers (Fig. 5: the frame of fragment A, the width of B).
-        engine: the simulation engine (``"periodic"`` for the long frictionless runs).
+    Attributes
+    ----------
+    name
+        panel name (``fig3a`` ...), also the output file name.
+    preset
+        the preset with its parameters.
+    kind
+        ``"v1"``, ``"multipliers"``, ``"omega"``, ``"trajectory"`` or ``"fragments"``
+        (Fig. 5: fragment A, the start, and fragment B, around the turn).
+    t_end
+        end of the time span; None for the preset's.
+    per_period
+        output samples per period of the control.
+    turns
+        the number of turns the panel shows (Fig. 5: 1, Fig. 6: 2); the time span is
+        then chosen by the turning analysis: it ends half a leg after the last turn shown.
+    equal
+        equal axis scales (trajectory panels).
+    what
+        one line on what the panel shows.
+    extra
+        panel-specific numbers (Fig. 5: the frame of fragment A, the width of B).
+    engine
+        the simulation engine (``"periodic"`` for the long frictionless runs).
     """
 
     name: str
@@ -178,7 +189,7 @@ def _fragment_a_end(traj: Trajectory, x_max: float) -> float:
 
 
 def fragment_spans(run: PanelRun) -> tuple[tuple[float, float], tuple[float, float]]:
-    """Time spans of Fig. 5's fragments: A from the start until |x| first exceeds
+    """Time spans of Fig. 5's fragments: A from the start until ``|x|`` first exceeds
     ``fragment_a_x``; B ``fragment_b_periods`` periods either side of the first turn."""
     extra = run.spec.extra
     a = (0.0, _fragment_a_end(run.traj, extra.get("fragment_a_x", 250.0)))

@@ -216,28 +216,43 @@ def reproduce(
 ) -> ReproductionResult:
     """Write every panel of the paper, one animation and the report into ``out_dir``.
 
-    Args:
-        out_dir: the folder (created if missing).
-        formats: image formats of the panels, from :data:`FORMATS` (the report embeds PNG when
-            written, else the first format).
-        progress: progress messages and bars on stderr.
-        force: recompute every panel, the animation and the search even when unchanged.
-        animation: write ``fig5.gif``.
-        beyond: draw the "beyond the paper" figures (``hinge``, ``skidding``: the hinge
-            torque, power and a servo; the toy racer skidding) and add their section to the
-            report.
-        checks: search other readings of the disagreeing figures (``False``: as
-            ``search="none"``).
-        search: how much to search (a key of :data:`rollerracer.paper.search.SEARCH_MODES`:
-            ``"quick"``, the default, or ``"full"``; or ``"none"``).
-        jobs: worker processes for the panels, the animation and the search (default: up
-            to 2, one per CPU; 1 runs everything in this process).
-        panels: only these panels (default: all).
-        readings: the printed readings to compare with (default: the shipped file).
+    Parameters
+    ----------
+    out_dir
+        the folder (created if missing).
+    formats
+        image formats of the panels, from :data:`FORMATS` (the report embeds PNG when
+        written, else the first format).
+    progress
+        progress messages and bars on stderr.
+    force
+        recompute every panel, the animation and the search even when unchanged.
+    animation
+        write ``fig5.gif``.
+    beyond
+        draw the "beyond the paper" figures (``hinge``, ``skidding``: the hinge
+        torque, power and a servo; the toy racer skidding) and add their section to the
+        report.
+    checks
+        search other readings of the disagreeing figures (``False``: as
+        ``search="none"``).
+    search
+        how much to search (a key of :data:`rollerracer.paper.search.SEARCH_MODES`:
+        ``"quick"``, the default, or ``"full"``; or ``"none"``).
+    jobs
+        worker processes for the panels, the animation and the search (default: up
+        to 2, one per CPU; 1 runs everything in this process).
+    panels
+        only these panels (default: all).
+    readings
+        the printed readings to compare with (default: the shipped file).
 
-    Raises:
-        InvalidParameterError: an unknown format, panel or search mode.
-        OutputError: ``out_dir`` cannot be created or written.
+    Raises
+    ------
+    InvalidParameterError
+        an unknown format, panel or search mode.
+    OutputError
+        ``out_dir`` cannot be created or written.
     """
     formats, names = _check_choices(formats, panels, search, jobs)
     out_dir = Path(out_dir)

@@ -216,14 +216,19 @@ def plot_trajectory(
 ) -> Axes:
     """The path of the hinge P in the plane (Figs 5-8, 10).
 
-    Args:
-        turns: turning times (e.g. from :func:`rollerracer.paper.find_turns`); the path is
-            drawn in :data:`STYLE` ``turn_colors`` (blue before the first turn, red after it,
-            black after the second, then the colours repeat); ``None`` draws one blue line.
-        equal: equal scales on both axes.
-        t_range: draw only the samples with t in this range (a fragment of the path).
-        earlier: with ``t_range``, also draw the path before it in this colour (e.g.
-            ``"0.8"``), beneath, so the window is seen in the context of where it came from.
+    Parameters
+    ----------
+    turns
+        turning times (e.g. from :func:`rollerracer.paper.find_turns`); the path is
+        drawn in :data:`STYLE` ``turn_colors`` (blue before the first turn, red after it,
+        black after the second, then the colours repeat); ``None`` draws one blue line.
+    equal
+        equal scales on both axes.
+    t_range
+        draw only the samples with t in this range (a fragment of the path).
+    earlier
+        with ``t_range``, also draw the path before it in this colour (e.g.
+        ``"0.8"``), beneath, so the window is seen in the context of where it came from.
     """
     ax = _axes(ax, square=equal)
     if isinstance(turns, str):
