@@ -27,12 +27,13 @@ from __future__ import annotations
 
 import importlib
 import inspect
-import os
 import re
 import sys
 from pathlib import Path
 
 from sphinx.ext.napoleon.docstring import NumpyDocstring
+from sphinx.pycode import ModuleAnalyzer
+from sphinx.util.docstrings import prepare_docstring
 
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE.parent / "src"))
@@ -47,8 +48,6 @@ API_MODULES = [
     "rollerracer.plotting", "rollerracer.paper", "rollerracer.explorer", "rollerracer.numerics",
     "rollerracer.cli",
 ]
-
-os.environ.setdefault("MPLBACKEND", "agg")
 
 project = "rollerracer"
 author = "rollerracer developers"
@@ -125,7 +124,18 @@ def _documented_elsewhere() -> list[str]:
     return [name for name, obj in _public("rollerracer").items() if id(obj) in others]
 
 
-autosummary_context = {"elsewhere": {"rollerracer": _documented_elsewhere()}}
+def _constants(module_name: str) -> list[str]:
+    """The public names of a module that are data (autosummary lists only the attributes a
+    module defines with a doc comment, not the constants it re-exports)."""
+    return [name for name, obj in _public(module_name).items()
+            if not name.startswith("_") and not (inspect.isclass(obj) or callable(obj)
+                                                 or inspect.ismodule(obj))]
+
+
+autosummary_context = {
+    "elsewhere": {"rollerracer": _documented_elsewhere()},
+    "constants": {name: _constants(name) for name in API_MODULES},
+}
 
 # -- cross-references: every one must resolve ------------------------------------------------
 nitpicky = True
@@ -273,6 +283,27 @@ def _verbatim(app, what, name, obj, options, lines):
         lines[:] = ["::", ""] + ["   " + line for line in lines] + [""]
 
 
+def _data_docstring(app, what, name, obj, options, lines):
+    """A re-exported constant has the doc comment (``#:``) of the module that defines it, not
+    the docstring of its type (``dict``'s, which autodoc would show otherwise)."""
+    if what != "data":
+        return
+    short = name.rpartition(".")[2]
+    for module_name, module in sorted(sys.modules.items()):
+        if module_name.startswith("rollerracer") and vars(module).get(short) is obj:
+            try:
+                docs = ModuleAnalyzer.for_module(module_name).find_attr_docs()
+            except Exception:  # noqa: BLE001 -- no source to analyse
+                continue
+            if ("", short) in docs:
+                lines[:] = list(docs[("", short)])
+                return
+    type_doc = prepare_docstring(type(obj).__doc__ or "")
+    if [line.strip() for line in lines if line.strip()] == [
+            line.strip() for line in type_doc if line.strip()]:
+        lines[:] = []
+
+
 def _no_inline_attribute_type(self):
     """numpydoc gives the type of an attribute in the class's Attributes section or by its
     annotation, not as "type: text" on its first line: napoleon would otherwise read the words
@@ -288,5 +319,6 @@ NumpyDocstring._consume_inline_attribute = _no_inline_attribute_type
 def setup(app):
     app.connect("missing-reference", _missing_reference)
     # before napoleon's own handler (priority 500): these read the docstring as written
+    app.connect("autodoc-process-docstring", _data_docstring, priority=390)
     app.connect("autodoc-process-docstring", _verbatim, priority=400)
     app.connect("autodoc-process-docstring", _qualify_references, priority=450)

@@ -25,7 +25,7 @@ ax_v.legend()
 ax_s.plot(run_floor.t, run_floor["slip1"], label="rear pair skids")
 ax_s.plot(run_floor.t, run_floor["slip2"] + 1.5, label="front pair skids (shifted)")
 ax_s.set(xlabel="t [s]", yticks=[], title="stick (low) and slip (high)")
-ax_s.legend(loc="upper right")
+ax_s.legend(loc="center left")
 plt.show()
 
 # %%

@@ -35,7 +35,7 @@ governed = rr.simulate(s.replace(control=Feedback(governor, initial=pump, every=
                        samples=3001)
 decisions = [e for e in governed.events if e.kind == "decision"]
 
-fig, axes = plt.subplots(2, 2, figsize=(11, 6), sharex=True, layout="constrained")
+fig, axes = plt.subplots(2, 2, figsize=(11, 6), sharex="col", layout="constrained")
 for column, (run, title) in enumerate(((planned, "a planned schedule"),
                                        (governed, "a feedback governor"))):
     axes[0, column].plot(run.t, run.phi)
