@@ -99,8 +99,6 @@ autodoc_typehints_format = "short"
 autodoc_member_order = "bysource"
 autodoc_default_options = {"show-inheritance": True}
 autodoc_preserve_defaults = True
-# numpy's ArrayLike as its name, not as the union it stands for
-autodoc_type_aliases = {"ArrayLike": "ArrayLike"}
 napoleon_google_docstring = False
 napoleon_numpy_docstring = True
 napoleon_use_rtype = False
@@ -166,8 +164,7 @@ sphinx_gallery_conf = {
 #: the abbreviations of the type hints of the package (``np.ndarray``; ``Axes`` and ``Figure``
 #: are imported under TYPE_CHECKING only, so autodoc sees them as written)
 ALIASES = {"np": "numpy", "xr": "xarray", "pd": "pandas", "sp": "sympy", "pn": "panel",
-           "Axes": "matplotlib.axes.Axes", "Figure": "matplotlib.figure.Figure",
-           "ArrayLike": "numpy.typing.ArrayLike"}
+           "Axes": "matplotlib.axes.Axes", "Figure": "matplotlib.figure.Figure"}
 
 
 def _resolve(target: str):
