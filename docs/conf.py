@@ -106,7 +106,6 @@ napoleon_use_rtype = False
 napoleon_use_ivar = True
 
 
-
 def _public(module_name: str) -> dict[str, object]:
     """The public names of a module: its ``__all__`` (or, without one, what it defines)."""
     module = importlib.import_module(module_name)

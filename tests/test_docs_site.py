@@ -17,8 +17,6 @@ from rollerracer._version import __version__
 
 ROOT = Path(__file__).resolve().parents[1]
 DOCS = ROOT / "docs"
-# pages written by other branches: in the toctree once they exist (docs/index.md)
-PENDING = {"chains", "mujoco"}
 
 
 def _toctree_entries() -> set[str]:
@@ -36,10 +34,10 @@ def test_every_page_is_in_a_toctree():
     entries = _toctree_entries()
     pages = {p.stem for p in DOCS.glob("*.md") if p.stem != "index"}
     pages |= {p.stem for p in DOCS.glob("*.ipynb")}
-    missing = pages - entries - PENDING
-    assert not missing, f"pages no toctree lists: {sorted(missing)}"
+    missing = pages - entries
+    assert not missing, f"pages no toctree of docs/index.md lists: {sorted(missing)}"
     # and every entry is a page (or the generated gallery)
-    assert entries - pages - {"auto_examples/index"} <= PENDING
+    assert entries - pages <= {"auto_examples/index"}
 
 
 def test_citation_parses_and_names_the_version():
