@@ -287,12 +287,12 @@ class Schedule(AngleControl):
         return width, d1, d2
 
     def dphi_bound(self) -> float | None:
-        """max over the segments and blends of |φ'| (|s'| <= 15/8 per blend time)."""
+        """max over the segments and blends of ``|φ'|`` (``|s'| <= 15/8`` per blend time)."""
         return self._bound(lambda c: c.dphi_bound(), lambda tau, width, d1, d2:
                            max(d1) + _DS_MAX / tau * width)
 
     def ddphi_bound(self) -> float | None:
-        """max over the segments and blends of |φ''| (|s''| <= 10/√3 per blend time²)."""
+        """max over the segments and blends of ``|φ''|`` (``|s''| <= 10/√3`` per blend time²)."""
         return self._bound(lambda c: c.ddphi_bound(), lambda tau, width, d1, d2:
                            max(d2) + 2 * _DS_MAX / tau * sum(d1) + _DDS_MAX / tau**2 * width)
 
