@@ -19,7 +19,7 @@ LAYERS: tuple[tuple[str, ...], ...] = (
     ("errors", "_validate", "_version", "units", "progress"),
     ("numerics",),
     ("params", "controls", "control", "hinge_control", "state", "geometry", "symbolic",
-     "friction"),
+     "friction", "chain"),
     ("io", "scenario", "presets"),
     ("model",),
     ("trajectory",),

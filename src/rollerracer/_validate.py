@@ -17,7 +17,8 @@ from typing import Any
 
 from .errors import ConfigError, InvalidParameterError
 
-__all__ = ["finite_float", "positive", "non_negative", "check_keys", "integer_at_least"]
+__all__ = ["finite_float", "positive", "non_negative", "check_keys", "integer_at_least",
+           "one_of"]
 
 
 def finite_float(name: str, value: Any) -> float:
@@ -74,3 +75,12 @@ def integer_at_least(name: str, value: Any, minimum: int,
     if isinstance(value, bool) or not isinstance(value, numbers.Integral) or value < minimum:
         raise error(f"{name} must be an integer >= {minimum}, got {value!r}")
     return int(value)
+
+
+def one_of(name: str, value: Any, choices: Iterable[str],
+           error: type[Exception] = InvalidParameterError) -> str:
+    """``value`` if it is one of the strings ``choices``; else ``error`` quoting it and them."""
+    choices = tuple(choices)
+    if not isinstance(value, str) or value not in choices:
+        raise error(f"{name} must be one of {', '.join(map(repr, choices))}, got {value!r}")
+    return value
