@@ -1,0 +1,203 @@
+"""Derivation of the equations of a wheeled chain of N platforms (issue 19), for any N.
+
+Route.  From the positions of the parts of the chain (:mod:`rollerracer.chain`), in the
+*absolute* coordinates q = (x, y, theta_1 .. theta_N, chi_1 .. chi_R) -- the point s = 0 of
+platform 1, the platforms' headings, the rotors' angles relative to their platforms --
+SymPy builds
+
+* the kinetic energy T = sum m_i |v_Ai|^2 / 2 + I_i theta_i'^2 / 2 + sum_r (J_r theta_p' chi'
+  + J_r chi'^2 / 2), velocities obtained by differentiating the positions, and from it the
+  mass matrix M(q) = d^2 T / dq'^2 and the velocity terms h = (d(M q')/dq) q' - dT/dq, so that
+  Lagrange's equations read M q'' + h = Q;
+* the knife-edge constraint of every wheel pair, a_i(q) q' = n_i . v_Ci = 0 (so its
+  multiplier is the lateral force on the pair along n_i), and the term (d(a_i q')/dq) q' of
+  its time derivative;
+* the viscous friction of the wheels (the racer's Rayleigh function, pair by pair): R =
+  sum_i k_i ((tau_i . v_Ci)^2 + b_i^2 theta_i'^2) = q'^T D q' / 2, the force -D q' and the
+  dissipated power 2R = q'^T D q'.
+
+Parameter values are symbols (per platform: mass, inertia, front, rear, wheel, com, k =
+kappa / wheel_radius^2, half-track b; per rotor: J), so the structure depends only on N and
+on which platforms carry rotors (:attr:`rollerracer.chain.Chain.shape`), and one derivation
+serves every chain of that shape.  The kinds of the joints (prescribed, torque, passive) do
+not enter here at all: the joint angles phi_i = theta_(i+1) - theta_i, the prescribed ones,
+the multipliers and the joint torques are handled numerically at run time
+(:mod:`rollerracer.model.chain` solves the linear KKT system of M, the constraint rows and the
+prescribed rows at each step).  That keeps the symbolic size mild: every entry is a short sum
+of products of sines and cosines of the headings, and nothing is ever inverted symbolically.
+
+:func:`generate_source` writes the result as plain numpy code (common subexpressions shared,
+as :mod:`.codegen` does for the racer); the model caches that text per shape, so a later run
+of a known shape never imports SymPy.
+"""
+
+from __future__ import annotations
+
+import functools
+from dataclasses import dataclass
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:  # SymPy is imported only when a shape is derived: a cached run never needs it
+    import sympy as sp
+
+__all__ = ["ChainDerivation", "derive_chain", "generate_source", "PLATFORM_PARAMETERS",
+           "ROTOR_PARAMETERS", "DERIVATION_VERSION"]
+
+#: the symbols of one platform, in the order of the parameter vector
+PLATFORM_PARAMETERS = ("m", "I", "front", "rear", "wheel", "com", "k", "b")
+#: the symbols of one rotor
+ROTOR_PARAMETERS = ("J",)
+#: changes whenever the derivation or the printed code changes (the caches key on it)
+DERIVATION_VERSION = 1
+
+
+@dataclass(frozen=True)
+class ChainDerivation:
+    """The derived structure of one chain shape, in absolute coordinates.
+
+    ``q``, ``dq``: the coordinate and velocity symbols; ``parameters``: the parameter symbols
+    in the order of the numeric parameter vector; ``T``; ``M`` (n x n); ``h`` (n); ``A``
+    (N x n, the constraint rows); ``a_bias`` (N, the velocity terms of d(A q')/dt); ``D``
+    (n x n, R = q'^T D q' / 2).
+    """
+
+    n_platforms: int
+    rotors: tuple[int, ...]
+    q: tuple[sp.Symbol, ...]
+    dq: tuple[sp.Symbol, ...]
+    parameters: tuple[sp.Symbol, ...]
+    T: sp.Expr
+    M: sp.Matrix
+    h: sp.Matrix
+    A: sp.Matrix
+    a_bias: sp.Matrix
+    D: sp.Matrix
+
+
+def _platform_symbols(i: int) -> dict[str, sp.Symbol]:
+    import sympy as sp
+
+    return {name: sp.Symbol(f"{name}_{i}", real=True) for name in PLATFORM_PARAMETERS}
+
+
+@functools.cache
+def derive_chain(n_platforms: int, rotors: tuple[int, ...] = ()) -> ChainDerivation:
+    """Derive the structure of a chain of ``n_platforms`` with rotors on the platforms
+    ``rotors`` (1-based numbers; cached per shape in the process)."""
+    import sympy as sp
+
+    n = int(n_platforms)
+    x, y = sp.symbols("x y", real=True)
+    theta = sp.symbols(f"theta_1:{n + 1}", real=True)
+    chi = sp.symbols(f"chi_1:{len(rotors) + 1}", real=True)
+    q = (x, y, *theta, *chi)
+    dq = tuple(sp.Symbol(f"d{s.name}", real=True) for s in q)
+    qd = sp.Matrix(dq)
+    par = [_platform_symbols(i) for i in range(1, n + 1)]
+    rotor_inertia = [sp.Symbol(f"J_{r}", real=True) for r in range(1, len(rotors) + 1)]
+
+    tau = [sp.Matrix([sp.cos(t), sp.sin(t)]) for t in theta]
+    normal = [sp.Matrix([-sp.sin(t), sp.cos(t)]) for t in theta]
+    origins = [sp.Matrix([x, y])]
+    for i in range(1, n):  # O_(i+1) + front_(i+1) tau_(i+1) = O_i + rear_i tau_i
+        origins.append(origins[-1] + par[i - 1]["rear"] * tau[i - 1] - par[i]["front"] * tau[i])
+
+    def point(i: int, s: sp.Expr) -> sp.Matrix:
+        return origins[i] + s * tau[i]
+
+    def velocity(position: sp.Matrix) -> sp.Matrix:
+        return position.jacobian(sp.Matrix(q)) * qd
+
+    half = sp.Rational(1, 2)
+    T = sp.Integer(0)
+    R = sp.Integer(0)
+    constraint_rows = []
+    for i in range(n):
+        p = par[i]
+        vA = velocity(point(i, p["com"]))
+        T += half * p["m"] * (vA.T * vA)[0] + half * p["I"] * dq[2 + i] ** 2
+        vC = velocity(point(i, p["wheel"]))
+        R += p["k"] * ((tau[i].T * vC)[0] ** 2 + p["b"] ** 2 * dq[2 + i] ** 2)
+        constraint_rows.append(sp.expand((normal[i].T * vC)[0]))
+    for r, host in enumerate(rotors):
+        J, dchi, dhost = rotor_inertia[r], dq[2 + n + r], dq[2 + host - 1]
+        T += J * dhost * dchi + half * J * dchi**2
+    T = sp.expand(T)
+    M = sp.Matrix(len(q), len(q), lambda a, b: sp.diff(T, dq[a], dq[b]))
+    momentum = M * qd
+    h = momentum.jacobian(sp.Matrix(q)) * qd - sp.Matrix([sp.diff(T, s) for s in q])
+    A = sp.Matrix([[sp.diff(f, v) for v in dq] for f in constraint_rows])
+    a_bias = (A * qd).jacobian(sp.Matrix(q)) * qd
+    R = sp.expand(R)
+    D = sp.Matrix(len(q), len(q), lambda a, b: sp.diff(R, dq[a], dq[b]))
+    parameters = tuple(p[name] for p in par for name in PLATFORM_PARAMETERS) + \
+        tuple(rotor_inertia)
+    return ChainDerivation(n, tuple(rotors), q, dq, parameters, T, M,
+                           h.applyfunc(sp.expand), A, a_bias.applyfunc(sp.expand), D)
+
+
+def generate_source(n_platforms: int, rotors: tuple[int, ...] = ()) -> str:
+    """The numpy source of one shape's two functions (q, dq absolute, p the parameter
+    vector): ``constraints(q, p) -> A`` and ``dynamics(q, dq, p) -> (M, h, a_bias, D)``."""
+    d = derive_chain(n_platforms, tuple(rotors))
+    n, k = len(d.q), d.n_platforms
+    header = [
+        f'"""Derived structure of a chain of {k} platform(s) with rotors on {list(d.rotors)}.',
+        "",
+        "GENERATED by rollerracer.symbolic.chain (derivation version "
+        f'{DERIVATION_VERSION}): do not edit."""',
+        "",
+        "import math",
+        "",
+        "import numpy",
+        "",
+        f"N_COORDINATES = {n}",
+        f"N_PLATFORMS = {k}",
+        f"PARAMETERS = {tuple(s.name for s in d.parameters)!r}",
+    ]
+    constraints = [("A", (a, b), d.A[a, b]) for a in range(k) for b in range(n)]
+    dynamics = ([("M", (a, b), d.M[a, b]) for a in range(n) for b in range(n)]
+                + [("h", (a,), d.h[a]) for a in range(n)]
+                + [("a_bias", (a,), d.a_bias[a]) for a in range(k)]
+                + [("D", (a, b), d.D[a, b]) for a in range(n) for b in range(n)])
+    shapes = {"A": (k, n), "M": (n, n), "h": (n,), "a_bias": (k,), "D": (n, n)}
+    functions = [
+        _function(d, "constraints", "q, p", False, constraints, shapes,
+                  "A: the constraint rows (n_i . v_Ci = A q')"),
+        _function(d, "dynamics", "q, dq, p", True, dynamics, shapes,
+                  "(M, h, a_bias, D): M q'' + h = Q, d(A q')/dt = A q'' + a_bias, "
+                  "R = q'^T D q' / 2"),
+    ]
+    return "\n".join(header) + "\n\n\n" + "\n\n\n".join(functions)
+
+
+def _function(d: ChainDerivation, name: str, arguments: str, velocities: bool,
+              outputs: list, shapes: dict, doc: str) -> str:
+    import sympy as sp
+    from sympy.printing.numpy import NumPyPrinter
+
+    names = list(dict.fromkeys(o[0] for o in outputs))
+    outputs = [o for o in outputs if o[2] != 0]
+    replacements, reduced = sp.cse([o[2] for o in outputs], symbols=sp.numbered_symbols("w"),
+                                   optimizations="basic")
+    printer = NumPyPrinter({"fully_qualified_modules": True})
+    used = set().union(*(o[2].free_symbols for o in outputs)) if outputs else set()
+    lines = [f"def {name}({arguments}):", f'    """{doc}."""']
+    lines += [f"    {s.name} = q[{i}]" for i, s in enumerate(d.q) if s in used]
+    if velocities:
+        lines += [f"    {s.name} = dq[{i}]" for i, s in enumerate(d.dq) if s in used]
+    lines += [f"    {s.name} = p[{i}]" for i, s in enumerate(d.parameters) if s in used]
+    for symbol, expression in replacements:
+        lines.append(f"    {symbol} = {_print(printer, expression)}")
+    lines += [f"    {out} = numpy.zeros({shapes[out]!r})" for out in names]
+    for (out, index, _), expression in zip(outputs, reduced, strict=True):
+        where = ", ".join(map(str, index))
+        lines.append(f"    {out}[{where}] = {_print(printer, expression)}")
+    lines.append(f"    return {', '.join(names)}")
+    return "\n".join(lines) + "\n"
+
+
+def _print(printer, expression: sp.Expr) -> str:
+    # scalar code: math's sin and cos are faster than numpy's on Python floats
+    return printer.doprint(expression).replace("numpy.sin(", "math.sin(").replace(
+        "numpy.cos(", "math.cos(")
