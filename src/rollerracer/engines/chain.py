@@ -11,7 +11,8 @@ with two prescribed joints is kinematic: u is empty, the state moves with the sh
 alone (q' = -A(phi) phi', the local connection, solved from the constraints).
 
 Columns of :class:`ChainRun`: ``t, x, y, psi, phi1 .. phi(N-1), dphi1 .., chi1 .., dchi1 ..,
-v1, omega, lambda1 .. lambdaN`` (lateral force on wheel pair i along n_i), ``torque1 ..``
+v1, v2, omega, lambda1 .. lambdaN`` (v1, v2: the velocity of the point s = 0 of platform 1 in
+the axes of platform 1; lambda_i: the lateral force on wheel pair i along n_i), ``torque1 ..``
 (the torque in each joint: the prescribed joint's motor, or motor + spring + damper),
 ``rotor_torque1 ..``, ``kinetic_energy, potential_energy`` (the springs), ``work`` (of every
 motor: prescribed and driven joints and rotors) and ``dissipated`` (wheels and dampers), both
@@ -31,7 +32,7 @@ from scipy.integrate import BDF, DOP853, LSODA, RK23, RK45, Radau
 
 from .._validate import finite_float, integer_at_least
 from ..chain import Chain
-from ..errors import IntegrationError, InvalidParameterError
+from ..errors import IntegrationError, InvalidParameterError, SingularControlError
 from ..model.chain import ChainModel
 from .driver import DEFAULT_MAX_STEPS, StepBudget, sample_dense
 from .ode import check_tolerances
@@ -195,7 +196,14 @@ def simulate_chain(
         out = np.empty((y0.size, times.size))
         k = int(np.searchsorted(times, 0.0, side="right"))
         out[:, :k] = y0[:, None]
-        for _, t, dense in budget.steps_of(solver):
+        sign = model.orientation(0.0, q0)
+        for t_old, t, dense in budget.steps_of(solver):
+            now = model.orientation(t, solver.y[:nq])
+            if now != sign:
+                raise SingularControlError(
+                    f"the chain passes through a singular configuration between t = "
+                    f"{t_old:.6g} and t = {t:.6g} (the wheel constraints degenerate there: "
+                    f"{_where(model, t, solver.y[:nq])})")
             k = sample_dense(out, times, k, t, dense)
         out[:, k:] = solver.y[:, None]
         budget.absorb(solver)
@@ -203,6 +211,12 @@ def simulate_chain(
     stats = {"engine": "chain", "method": method, "rtol": rtol, "atol": atol,
              "nfev": budget.nfev, **budget.stats()}
     return ChainRun(chain, MappingProxyType(columns), MappingProxyType(stats))
+
+
+def _where(model: ChainModel, t: float, q_free: np.ndarray) -> str:
+    q = model.full_coordinates(t, q_free)
+    n = model.chain.n_platforms
+    return "joint angles (" + ", ".join(f"{v:.6g}" for v in q[3:2 + n]) + ")"
 
 
 def _columns(model: ChainModel, times: np.ndarray, out: np.ndarray, nq: int, nu: int):
@@ -222,6 +236,7 @@ def _columns(model: ChainModel, times: np.ndarray, out: np.ndarray, nq: int, nu:
         cols[f"dchi{j}"] = dQ[:, 2 + n + j - 1]
     c, s = np.cos(Q[:, 2]), np.sin(Q[:, 2])
     cols["v1"] = c * dQ[:, 0] + s * dQ[:, 1]
+    cols["v2"] = -s * dQ[:, 0] + c * dQ[:, 1]
     cols["omega"] = dQ[:, 2]
     lambdas = np.array([e.lambdas for e in ev])
     for i in range(n):

@@ -239,6 +239,12 @@ class ChainModel:
         1 for orthogonal rows, 0 where the constraints degenerate (dimensionless)."""
         return self._ratio(self.velocity_matrix(q))
 
+    def orientation(self, t: float, q_free: np.ndarray) -> float:
+        """The sign of det K at a state of a run: it changes only across a singular
+        configuration, which a step may jump over (the run checks it after every step)."""
+        q = self.full_coordinates(t, q_free)
+        return float(np.sign(np.linalg.det(self.velocity_matrix(q) * self.column_scale)))
+
     def velocity(self, t: float, q: np.ndarray, u: np.ndarray,
                  rates: np.ndarray | None = None) -> np.ndarray:
         """q' from the constraints, the prescribed rates (``rates``: s'(t), computed unless
