@@ -43,7 +43,7 @@ from pathlib import Path
 import numpy as np
 
 from ..chain import Chain
-from ..errors import SingularControlError
+from ..errors import InvalidParameterError, SingularControlError
 from ..io import atomic_write
 from ..symbolic import chain as derivation
 
@@ -261,6 +261,27 @@ class ChainModel:
                 f"{_angles(q, self.chain.n_platforms)}, singularity ratio {ratio:.3g}): the "
                 "knife edges cannot all hold there")
         return np.linalg.solve(K, rhs)
+
+    def local_connection(self, angles) -> np.ndarray:
+        """A(phi) of a kinematic chain (two prescribed joints, no torque rotor): the body
+        velocity (v1, v2, omega) of platform 1 is -A(phi) (phi_a', phi_b') for the rates of the
+        two prescribed joints a < b, at the joint angles ``angles`` (all N - 1 of them)."""
+        if self.n_free_velocities != 0 or len(self.chain.prescribed_joints) != 2:
+            raise InvalidParameterError(
+                "the local connection belongs to a kinematic chain (two prescribed joints, "
+                f"no torque-driven rotor); this chain has {self.n_free_velocities} free "
+                "velocities")
+        q = np.zeros(self.size)
+        q[3:2 + self.chain.n_platforms] = np.asarray(angles, dtype=float)
+        K = self.velocity_matrix(q)
+        n = self.chain.n_platforms
+        columns = []
+        for j in self.chain.prescribed_joints:
+            rates = np.zeros(len(self.prescribed))
+            rates[[i for i, (index, _) in enumerate(self.prescribed) if index == 2 + j]] = 1.0
+            dq = np.linalg.solve(K, np.concatenate([np.zeros(n), rates]))
+            columns.append(-dq[:3])  # at theta_1 = 0 the world axes are platform 1's
+        return np.column_stack(columns)
 
     def free_velocities(self, q: np.ndarray, dq: np.ndarray) -> np.ndarray:
         """u = G(q) q'."""
