@@ -56,7 +56,8 @@ class ChainDerivation:
     """The derived structure of one chain shape, in absolute coordinates.
 
     ``q``, ``dq``: the coordinate and velocity symbols; ``parameters``: the parameter symbols
-    in the order of the numeric parameter vector; ``T``; ``M`` (n x n); ``h`` (n); ``A``
+    in the order of the numeric parameter vector; ``cos_sin``: the symbols (c_i, s_i) that
+    stand for (cos theta_i, sin theta_i) in every expression; ``T``; ``M`` (n x n); ``h`` (n); ``A``
     (N x n, the constraint rows); ``a_bias`` (N, the velocity terms of d(A q')/dt); ``D``
     (n x n, R = q'^T D q' / 2).
     """
@@ -66,6 +67,7 @@ class ChainDerivation:
     q: tuple[sp.Symbol, ...]
     dq: tuple[sp.Symbol, ...]
     parameters: tuple[sp.Symbol, ...]
+    cos_sin: tuple[tuple[sp.Symbol, sp.Symbol], ...]
     T: sp.Expr
     M: sp.Matrix
     h: sp.Matrix
@@ -83,8 +85,16 @@ def _platform_symbols(i: int) -> dict[str, sp.Symbol]:
 @functools.cache
 def derive_chain(n_platforms: int, rotors: tuple[int, ...] = ()) -> ChainDerivation:
     """Derive the structure of a chain of ``n_platforms`` with rotors on the platforms
-    ``rotors`` (1-based numbers; cached per shape in the process)."""
+    ``rotors`` (1-based numbers; cached per shape in the process).
+
+    The arithmetic runs in SymPy's sparse polynomial ring over the rationals, with cos theta_i
+    and sin theta_i as the generators c_i, s_i (d/dtheta_i = -s_i d/dc_i + c_i d/ds_i), which
+    is orders of magnitude faster than differentiating expression trees; the results are
+    polynomials in (c, s, q', parameters).
+    """
     import sympy as sp
+    from sympy import QQ
+    from sympy.polys.rings import ring
 
     n = int(n_platforms)
     x, y = sp.symbols("x y", real=True)
@@ -92,48 +102,75 @@ def derive_chain(n_platforms: int, rotors: tuple[int, ...] = ()) -> ChainDerivat
     chi = sp.symbols(f"chi_1:{len(rotors) + 1}", real=True)
     q = (x, y, *theta, *chi)
     dq = tuple(sp.Symbol(f"d{s.name}", real=True) for s in q)
-    qd = sp.Matrix(dq)
+    cos_sin = tuple((sp.Symbol(f"c_{i}", real=True), sp.Symbol(f"s_{i}", real=True))
+                    for i in range(1, n + 1))
     par = [_platform_symbols(i) for i in range(1, n + 1)]
     rotor_inertia = [sp.Symbol(f"J_{r}", real=True) for r in range(1, len(rotors) + 1)]
-
-    tau = [sp.Matrix([sp.cos(t), sp.sin(t)]) for t in theta]
-    normal = [sp.Matrix([-sp.sin(t), sp.cos(t)]) for t in theta]
-    origins = [sp.Matrix([x, y])]
-    for i in range(1, n):  # O_(i+1) + front_(i+1) tau_(i+1) = O_i + rear_i tau_i
-        origins.append(origins[-1] + par[i - 1]["rear"] * tau[i - 1] - par[i]["front"] * tau[i])
-
-    def point(i: int, s: sp.Expr) -> sp.Matrix:
-        return origins[i] + s * tau[i]
-
-    def velocity(position: sp.Matrix) -> sp.Matrix:
-        return position.jacobian(sp.Matrix(q)) * qd
-
-    half = sp.Rational(1, 2)
-    T = sp.Integer(0)
-    R = sp.Integer(0)
-    constraint_rows = []
-    for i in range(n):
-        p = par[i]
-        vA = velocity(point(i, p["com"]))
-        T += half * p["m"] * (vA.T * vA)[0] + half * p["I"] * dq[2 + i] ** 2
-        vC = velocity(point(i, p["wheel"]))
-        R += p["k"] * ((tau[i].T * vC)[0] ** 2 + p["b"] ** 2 * dq[2 + i] ** 2)
-        constraint_rows.append(sp.expand((normal[i].T * vC)[0]))
-    for r, host in enumerate(rotors):
-        J, dchi, dhost = rotor_inertia[r], dq[2 + n + r], dq[2 + host - 1]
-        T += J * dhost * dchi + half * J * dchi**2
-    T = sp.expand(T)
-    M = sp.Matrix(len(q), len(q), lambda a, b: sp.diff(T, dq[a], dq[b]))
-    momentum = M * qd
-    h = momentum.jacobian(sp.Matrix(q)) * qd - sp.Matrix([sp.diff(T, s) for s in q])
-    A = sp.Matrix([[sp.diff(f, v) for v in dq] for f in constraint_rows])
-    a_bias = (A * qd).jacobian(sp.Matrix(q)) * qd
-    R = sp.expand(R)
-    D = sp.Matrix(len(q), len(q), lambda a, b: sp.diff(R, dq[a], dq[b]))
     parameters = tuple(p[name] for p in par for name in PLATFORM_PARAMETERS) + \
         tuple(rotor_inertia)
-    return ChainDerivation(n, tuple(rotors), q, dq, parameters, T, M,
-                           h.applyfunc(sp.expand), A, a_bias.applyfunc(sp.expand), D)
+    generators = [g for pair in cos_sin for g in pair] + list(dq) + list(parameters)
+    _, *elements = ring(generators, QQ)
+    gen = dict(zip(generators, elements, strict=True))
+    C = [gen[c] for c, _ in cos_sin]
+    S = [gen[s] for _, s in cos_sin]
+    DQ = [gen[v] for v in dq]
+    P = [{name: gen[symbol] for name, symbol in p.items()} for p in par]
+    J = [gen[j] for j in rotor_inertia]
+
+    def d_theta(f, j: int):
+        return -S[j] * f.diff(C[j]) + C[j] * f.diff(S[j])
+
+    def rate(f):
+        """df/dt along q' (f depends on q only through the headings)."""
+        return sum((d_theta(f, j) * DQ[2 + j] for j in range(n)), f.ring.zero)
+
+    tau = [(C[i], S[i]) for i in range(n)]
+    normal = [(-S[i], C[i]) for i in range(n)]
+    # the position of O_i relative to (x, y): O_(i+1) + front_(i+1) tau_(i+1) = O_i + rear_i tau_i
+    offsets = [(C[0].ring.zero, C[0].ring.zero)]
+    for i in range(1, n):
+        rear, front = P[i - 1]["rear"], P[i]["front"]
+        offsets.append(tuple(offsets[-1][k] + rear * tau[i - 1][k] - front * tau[i][k]
+                             for k in range(2)))
+
+    def velocity(i: int, s):
+        """Velocity of the point s of platform i: (x', y') + d(offset + s tau_i)/dt."""
+        return tuple(DQ[k] + rate(offsets[i][k] + s * tau[i][k]) for k in range(2))
+
+    def dot(a, b):
+        return a[0] * b[0] + a[1] * b[1]
+
+    half = QQ(1, 2)
+    T = C[0].ring.zero
+    R = C[0].ring.zero
+    constraint_rows = []
+    for i in range(n):
+        p = P[i]
+        vA = velocity(i, p["com"])
+        T += half * p["m"] * dot(vA, vA) + half * p["I"] * DQ[2 + i] ** 2
+        vC = velocity(i, p["wheel"])
+        R += p["k"] * (dot(tau[i], vC) ** 2 + p["b"] ** 2 * DQ[2 + i] ** 2)
+        constraint_rows.append(dot(normal[i], vC))
+    for r, host in enumerate(rotors):
+        dchi, dhost = DQ[2 + n + r], DQ[2 + host - 1]
+        T += J[r] * dhost * dchi + half * J[r] * dchi**2
+    size = len(q)
+    momentum = [T.diff(v) for v in DQ]  # M q' (T is quadratic in q')
+    M = [[momentum[a].diff(DQ[b]) for b in range(size)] for a in range(size)]
+    # h = (d(M q')/dq) q' - dT/dq; T depends on q only through the headings
+    dT = [T.ring.zero] * 2 + [d_theta(T, j) for j in range(n)] + [T.ring.zero] * len(rotors)
+    h = [rate(momentum[a]) - dT[a] for a in range(size)]
+    A = [[f.diff(DQ[b]) for b in range(size)] for f in constraint_rows]
+    a_bias = [rate(f) for f in constraint_rows]
+    gradient = [R.diff(v) for v in DQ]
+    D = [[gradient[a].diff(DQ[b]) for b in range(size)] for a in range(size)]
+
+    def matrix(rows):
+        return sp.Matrix([[e.as_expr() for e in row] for row in rows])
+
+    return ChainDerivation(n, tuple(rotors), q, dq, parameters, cos_sin, T.as_expr(),
+                           matrix(M), sp.Matrix([e.as_expr() for e in h]), matrix(A),
+                           sp.Matrix([e.as_expr() for e in a_bias]), matrix(D))
 
 
 def generate_source(n_platforms: int, rotors: tuple[int, ...] = ()) -> str:
@@ -178,12 +215,14 @@ def _function(d: ChainDerivation, name: str, arguments: str, velocities: bool,
 
     names = list(dict.fromkeys(o[0] for o in outputs))
     outputs = [o for o in outputs if o[2] != 0]
-    replacements, reduced = sp.cse([o[2] for o in outputs], symbols=sp.numbered_symbols("w"),
-                                   optimizations="basic")
+    replacements, reduced = sp.cse([o[2] for o in outputs], symbols=sp.numbered_symbols("w"))
     printer = NumPyPrinter({"fully_qualified_modules": True})
     used = set().union(*(o[2].free_symbols for o in outputs)) if outputs else set()
     lines = [f"def {name}({arguments}):", f'    """{doc}."""']
-    lines += [f"    {s.name} = q[{i}]" for i, s in enumerate(d.q) if s in used]
+    for i, (c, s) in enumerate(d.cos_sin):
+        if c in used or s in used:
+            lines += [f"    {c.name} = math.cos(q[{2 + i}])",
+                      f"    {s.name} = math.sin(q[{2 + i}])"]
     if velocities:
         lines += [f"    {s.name} = dq[{i}]" for i, s in enumerate(d.dq) if s in used]
     lines += [f"    {s.name} = p[{i}]" for i, s in enumerate(d.parameters) if s in used]
