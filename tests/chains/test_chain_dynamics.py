@@ -1,4 +1,4 @@
-"""Chains of N = 2 .. 5 platforms: energy balance, constraints, Newton-Euler, two routes.
+"""Chains of N = 2 .. 8 platforms: energy balance, constraints, Newton-Euler, two routes.
 
 The checks use a deliberately independent copy of the kinematics (written here from the
 positions O_(i+1) = O_i + rear_i tau_i - front_(i+1) tau_(i+1), not read from the package):
@@ -52,6 +52,8 @@ CASES = {
     "N3 passive+prescribed+rotor": (3, ("passive", "prescribed"), True),
     "N4 torque+prescribed+passive": (4, ("torque", "prescribed", "passive"), False),
     "N2 free hinge + rotor": (2, ("passive",), True),
+    "N5 prescribed+3 passive": (5, ("prescribed", "passive", "passive", "passive"), False),
+    "N8 torque+prescribed+5 passive": (8, ("torque", "prescribed") + ("passive",) * 5, False),
 }
 
 
@@ -137,7 +139,7 @@ def test_the_positions_integrate_the_velocities():
 
 
 @pytest.mark.parametrize("case", ["N3 prescribed+passive", "N4 torque+prescribed+passive",
-                                  "N3 passive+prescribed+rotor"])
+                                  "N3 passive+prescribed+rotor", "N5 prescribed+3 passive"])
 def test_newton_euler_for_every_platform(case):
     chain, run = _run(case, t_end=2.0, samples=21)
     n = chain.n_platforms

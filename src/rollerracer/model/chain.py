@@ -93,7 +93,7 @@ def structure(shape: tuple, *, use_disk: bool = True):
     if use_disk and path.is_file():
         try:
             evaluate = _compile(path.read_text(encoding="utf-8"), str(path))
-        except Exception:  # a damaged cache file: derive again and overwrite it
+        except (SyntaxError, KeyError, ValueError, OSError):  # damaged: derive and overwrite
             evaluate = None
     if evaluate is None:
         source = derivation.generate_source(*shape)
@@ -102,7 +102,7 @@ def structure(shape: tuple, *, use_disk: bool = True):
             try:
                 path.parent.mkdir(parents=True, exist_ok=True)
                 atomic_write(path, lambda tmp: tmp.write_text(source, encoding="utf-8"))
-            except (OSError, Exception):  # noqa: BLE001 - a cache that cannot be written
+            except OSError:  # a cache folder that cannot be written: derive again next time
                 pass
     _STRUCTURES[shape] = evaluate
     return evaluate
