@@ -2,11 +2,15 @@
 
 from __future__ import annotations
 
+import re
+from pathlib import Path
+
 import pytest
 
 import rollerracer as rr
 from rollerracer.chain import Chain, Joint, Platform, Rotor
 from rollerracer.controls import Harmonic, HarmonicTorque, Servo
+from rollerracer.engines.chain import simulate_chain
 from rollerracer.errors import ConfigError, InvalidParameterError, RollerRacerError
 
 SNAKE = """
@@ -187,3 +191,15 @@ def test_bad_vehicle_files_are_refused_naming_the_table(tmp_path, edit, error, m
 def test_a_missing_file_is_a_config_error(tmp_path):
     with pytest.raises(ConfigError, match="cannot read vehicle file"):
         Chain.from_toml(tmp_path / "none.toml")
+
+
+def test_the_vehicle_file_of_the_docs_reads_and_runs(tmp_path):
+    # docs/chains.md shows a vehicle file: it must stay a valid one
+    page = (Path(__file__).resolve().parents[2] / "docs" / "chains.md").read_text()
+    block = re.search(r"```toml\n(.*?)```", page, re.S).group(1)
+    path = tmp_path / "trailer.toml"
+    path.write_text(block)
+    chain = Chain.from_toml(path)
+    assert chain.n_platforms == 3 and chain.freedom.free_velocities == 1
+    run = simulate_chain(chain, 0.5, samples=5)
+    assert abs(run.energy_residual[-1]) < 1e-8 * max(run["kinetic_energy"].max(), 1e-12)
