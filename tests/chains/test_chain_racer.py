@@ -18,6 +18,9 @@ import rollerracer as rr
 from rollerracer.analysis.newton import physical_realisation
 from rollerracer.chain import Chain
 from rollerracer.engines.chain import simulate_chain
+from rollerracer.model.chain import ChainModel
+from rollerracer.model.hinge import Hinge
+from rollerracer.model.model import Model
 
 TIGHT = dict(rtol=1e-12, atol=1e-12)
 
@@ -64,3 +67,31 @@ def test_a_formal_realisation_of_a_paper_preset_is_the_racer(name):
     if name == "fig10a":
         assert run["dissipated"][-1] > 1e-3
 
+
+
+@pytest.mark.parametrize("name", ["toy", "fig10a"])
+def test_pointwise_the_chain_equations_are_the_reduced_equation(name):
+    # at random states (phi, phi', phi'', v1, psi) the chain's v1', lambda1, lambda2 and hinge
+    # torque equal the racer's generated (2.6), its multipliers and Hinge.torque, evaluated on
+    # the reduced parameters: the N = 2 equations reduce to (2.6), friction included
+    s = rr.preset(name).scenario
+    physical = s.vehicle if name == "toy" else physical_realisation(s.params,
+                                                                    allow_formal=True)
+    if name == "toy":  # give toy viscous friction too
+        physical = rr.PhysicalParams(**{**physical.as_dict(), "kappa1": 0.02, "kappa2": 0.01})
+    racer = Model(physical.reduced())
+    model = ChainModel(Chain.from_physical(physical, s.control))
+    rng = np.random.default_rng(2)
+    for _ in range(20):
+        phi, dphi, ddphi, v1, psi = rng.uniform(-1, 1, 5) * (1.0, 2.0, 3.0, 1.5, 3.0)
+        q = np.array([0.3, -0.2, psi, phi])
+        dq = model.velocity(0.0, q, np.array([v1]), rates=np.array([dphi]))
+        e = model.accelerations(0.0, q, dq, ddprescribed=np.array([ddphi]))
+        dv1 = model.free_accelerations(q, dq, e.ddq)[0]
+        lam1, lam2 = racer.multipliers(phi, dphi, ddphi, v1)
+        scale = 1.0 + abs(lam1) + abs(lam2)
+        assert dv1 == pytest.approx(float(racer.dv1(phi, dphi, ddphi, v1)), rel=1e-11, abs=1e-12)
+        assert e.lambdas[0] == pytest.approx(float(lam1), abs=1e-11 * scale)
+        assert e.lambdas[1] == pytest.approx(-float(lam2), abs=1e-11 * scale)
+        torque = float(Hinge(racer).torque(phi, dphi, ddphi, v1))
+        assert e.mu[0] == pytest.approx(torque, abs=1e-11 * (1.0 + abs(torque)))

@@ -102,6 +102,9 @@ def _initial(model: ChainModel, v1, omega, psi, x, y, phi, chi, dchi):
     q[0], q[1], q[2] = finite_float("x_0", x), finite_float("y_0", y), \
         finite_float("psi_0", psi)
     phi = dict(phi or {})
+    for j, joint in enumerate(chain.joints, start=1):  # a servo starts on its reference
+        if joint.kind == "servo" and j not in phi:
+            phi[j] = joint.control.initial()[0]
     for j, value in phi.items():
         if not (isinstance(j, int) and 1 <= j <= n - 1):
             raise InvalidParameterError(f"phi_0 is given for joint {j!r}; the joints are 1 to "
@@ -159,7 +162,8 @@ def simulate_chain(
 
     The initial state: ``v1`` (speed of the point s = 0 of platform 1 along platform 1),
     ``omega`` (theta_1', only when no joint is prescribed), the heading ``psi`` and position
-    ``x, y``, the angles ``phi = {joint: angle}`` of non-prescribed joints (default 0), the
+    ``x, y``, the angles ``phi = {joint: angle}`` of non-prescribed joints (default 0; a
+    servo's: its reference at t = 0), the
     angles and rates ``chi``, ``dchi = {rotor: value}`` of torque-driven rotors.
 
     Raises:

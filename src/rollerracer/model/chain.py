@@ -43,6 +43,7 @@ from pathlib import Path
 import numpy as np
 
 from ..chain import Chain
+from ..controls import PeriodicControl
 from ..errors import InvalidParameterError, SingularControlError
 from ..io import atomic_write
 from ..symbolic import chain as derivation
@@ -358,21 +359,34 @@ class ChainModel:
     def check_shape_path(self, t_end: float, samples_per_period: int = 4096,
                          max_samples: int = 200_000) -> None:
         """When every joint is prescribed, the shape is known in time: refuse a control that
-        drives it through a singular shape (SingularControlError naming t and the angles)."""
+        drives it through a singular shape (SingularControlError naming t and the angles).
+
+        Sampled: one period when every joint control is periodic with one period, else the
+        horizon (``samples_per_period`` per longest period, at most ``max_samples``); a
+        sign change of det K between two samples counts as a crossing."""
         c = self.chain
         if any(not j.prescribed for j in c.joints):
             return  # the shape follows the run: checked at every step instead
-        period = c.period if math.isfinite(c.period) else t_end
-        span = min(float(t_end), period * 4) if math.isfinite(t_end) else period
-        count = int(min(max_samples, max(2, samples_per_period * max(1.0, span / period))))
+        controls = [j.control for j in c.joints]
+        periods = {float(k.period) for k in controls}
+        if all(isinstance(k, PeriodicControl) for k in controls) and len(periods) == 1:
+            span, period = periods.pop(), None
+        else:
+            span, period = float(t_end), max(periods)
+        count = samples_per_period if period is None else \
+            int(min(max_samples, max(samples_per_period, samples_per_period * span / period)))
+        previous = None
         for t in np.linspace(0.0, span, count + 1):
             q = self.full_coordinates(float(t), np.zeros(len(self.free_index)))
-            ratio = self.singularity_ratio(q)
-            if not ratio > SINGULAR_RATIO:
+            K = self.velocity_matrix(q)
+            ratio = self._ratio(K)
+            sign = np.sign(np.linalg.det(K * self.column_scale))
+            if not ratio > SINGULAR_RATIO or (previous is not None and sign != previous):
                 raise SingularControlError(
                     f"the joint controls drive the chain through a singular shape at t = "
                     f"{t:.6g} (joint angles {_angles(q, c.n_platforms)}, singularity ratio "
                     f"{ratio:.3g}): the wheel constraints degenerate there")
+            previous = sign
 
 
 def _angles(q: np.ndarray, n: int) -> str:
