@@ -23,7 +23,7 @@ def _child(code: str, cache: Path) -> subprocess.CompletedProcess:
 PROBE = """
 import sys
 from rollerracer.model.chain import structure
-constraints, dynamics = structure((3, (2,)))
+constraints, dynamics, coefficients = structure((3, (2,)))
 print("sympy" in sys.modules)
 """
 
@@ -45,10 +45,10 @@ def test_a_damaged_cache_file_is_derived_again(tmp_path, monkeypatch):
     path.parent.mkdir(parents=True)
     path.write_text("def constraints(:\n")
     monkeypatch.setattr(model_chain, "_STRUCTURES", {})
-    constraints, dynamics = model_chain.structure((2, ()))
-    assert "def constraints(q, p)" in path.read_text()
+    constraints, dynamics, coefficients = model_chain.structure((2, ()))
+    assert "def constraints(q, k)" in path.read_text()
     q = np.array([0.0, 0.0, 0.3, 0.2])
-    assert constraints(q, np.ones(16)).shape == (2, 4)
+    assert constraints(q, coefficients(np.ones(16))).shape == (2, 4)
 
 
 def test_an_unwritable_cache_folder_costs_only_the_derivation(tmp_path, monkeypatch):
@@ -56,7 +56,7 @@ def test_an_unwritable_cache_folder_costs_only_the_derivation(tmp_path, monkeypa
     blocker.write_text("not a folder")
     monkeypatch.setenv("ROLLERRACER_CACHE_DIR", str(blocker))
     monkeypatch.setattr(model_chain, "_STRUCTURES", {})
-    constraints, _ = model_chain.structure((2, ()))
+    constraints, _, _ = model_chain.structure((2, ()))
     assert callable(constraints)
     assert blocker.read_text() == "not a folder"
 

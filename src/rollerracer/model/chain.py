@@ -1,7 +1,8 @@
 """The numeric model of a wheeled chain: the derived structure, cached, and the KKT solve.
 
-Structure.  :func:`structure` returns the compiled ``constraints(q, p) -> A`` and
-``dynamics(q, dq, p) -> (M, h, a_bias, D)`` of :mod:`rollerracer.symbolic.chain` for a chain
+Structure.  :func:`structure` returns the compiled ``coefficients(p) -> k`` (the parameter
+combinations, evaluated once per chain), ``constraints(q, k) -> A`` and
+``dynamics(q, dq, k) -> (M, h, a_bias, D)`` of :mod:`rollerracer.symbolic.chain` for a chain
 shape (N, the rotors' platforms).  It is cached in the process, and on disk as the generated
 numpy source in the user's cache folder
 (``$ROLLERRACER_CACHE_DIR``, else ``$XDG_CACHE_HOME/rollerracer``, else
@@ -79,12 +80,13 @@ def _cache_name(shape: tuple) -> str:
 def _compile(source: str, name: str):
     namespace: dict = {}
     exec(compile(source, name, "exec"), namespace)  # noqa: S102 - our own generated code
-    return namespace["constraints"], namespace["dynamics"]
+    return namespace["constraints"], namespace["dynamics"], namespace["coefficients"]
 
 
 def structure(shape: tuple, *, use_disk: bool = True):
-    """The compiled ``(constraints, dynamics)`` of a shape ``(N, rotor platforms)``: from the
-    process cache, else the disk cache, else derived (and then stored in both)."""
+    """The compiled ``(constraints, dynamics, coefficients)`` of a shape ``(N, rotor
+    platforms)``: from the process cache, else the disk cache, else derived (and then stored
+    in both)."""
     shape = (int(shape[0]), tuple(int(r) for r in shape[1]))
     cached = _STRUCTURES.get(shape)
     if cached is not None:
@@ -169,6 +171,7 @@ class ChainModel:
         sets(self, "P", P)
         sets(self, "size", size)
         sets(self, "params", parameter_vector(c))
+        sets(self, "k", self.evaluate[2](self.params))
         sets(self, "prescribed", tuple(prescribed))
         sets(self, "prescribed_index", np.array([i for i, _ in prescribed], dtype=int))
         sets(self, "vehicle_free", vehicle_free)
@@ -207,11 +210,11 @@ class ChainModel:
 
     def constraint_rows(self, q: np.ndarray) -> np.ndarray:
         """A(q) in the relative coordinates: A q' = (n_i . v_Ci)_i."""
-        return self.evaluate[0](self.P @ q, self.params) @ self.P
+        return self.evaluate[0](self.P @ q, self.k) @ self.P
 
     def _dynamics(self, q: np.ndarray, dq: np.ndarray):
         P = self.P
-        M, h, a_bias, D = self.evaluate[1](P @ q, P @ dq, self.params)
+        M, h, a_bias, D = self.evaluate[1](P @ q, P @ dq, self.k)
         return self.PT @ M @ P, self.PT @ h, a_bias, self.PT @ D @ P
 
     def _free_rows(self, q: np.ndarray) -> np.ndarray:
@@ -224,9 +227,11 @@ class ChainModel:
             G[row, index] = 1.0
         return G
 
-    def velocity_matrix(self, q: np.ndarray) -> np.ndarray:
-        """K = [A; E; G]: K q' = (0, s', u)."""
-        return np.vstack([self.constraint_rows(q), self.E, self._free_rows(q)])
+    def velocity_matrix(self, q: np.ndarray, A: np.ndarray | None = None) -> np.ndarray:
+        """K = [A; E; G]: K q' = (0, s', u) (``A``: the constraint rows, computed unless
+        given)."""
+        A = self.constraint_rows(q) if A is None else A
+        return np.vstack([A, self.E, self._free_rows(q)])
 
     def _ratio(self, K: np.ndarray) -> float:
         K = K * self.column_scale
@@ -247,10 +252,10 @@ class ChainModel:
         return float(np.sign(np.linalg.det(self.velocity_matrix(q) * self.column_scale)))
 
     def velocity(self, t: float, q: np.ndarray, u: np.ndarray,
-                 rates: np.ndarray | None = None) -> np.ndarray:
+                 rates: np.ndarray | None = None, A: np.ndarray | None = None) -> np.ndarray:
         """q' from the constraints, the prescribed rates (``rates``: s'(t), computed unless
         given) and the free velocities u."""
-        K = self.velocity_matrix(q)
+        K = self.velocity_matrix(q, A)
         if rates is None:
             rates = self.prescribed_values(t)[1]
         rhs = np.concatenate([np.zeros(self.chain.n_platforms), rates,
@@ -322,11 +327,12 @@ class ChainModel:
         return Q, motor, dissipated, spring
 
     def accelerations(self, t: float, q: np.ndarray, dq: np.ndarray,
-                      ddprescribed: np.ndarray | None = None) -> Evaluation:
+                      ddprescribed: np.ndarray | None = None,
+                      A: np.ndarray | None = None) -> Evaluation:
         """q'', the multipliers and the energy rates at (t, q, q') (see the module);
-        ``ddprescribed`` is s''(t) (computed unless given)."""
+        ``ddprescribed`` is s''(t) and ``A`` the constraint rows (computed unless given)."""
         M, h, a_bias, D = self._dynamics(q, dq)
-        A = self.constraint_rows(q)
+        A = self.constraint_rows(q) if A is None else A
         Q, motor, damper, spring = self.applied_forces(t, q, dq)
         n, k, m = self.size, A.shape[0], self.E.shape[0]
         K = np.zeros((n + k + m, n + k + m))
@@ -352,8 +358,9 @@ class ChainModel:
         q = np.empty(self.size)
         q[self.free_index] = q_free
         q[self.prescribed_index] = s
-        dq = self.velocity(t, q, u, ds)
-        return self.accelerations(t, q, dq, dds)
+        A = self.constraint_rows(q)
+        dq = self.velocity(t, q, u, ds, A)
+        return self.accelerations(t, q, dq, dds, A)
 
     # --- checks before a run ------------------------------------------------------------------
     def check_shape_path(self, t_end: float, samples_per_period: int = 4096,

@@ -48,7 +48,7 @@ PLATFORM_PARAMETERS = ("m", "I", "front", "rear", "wheel", "com", "k", "b")
 #: the symbols of one rotor
 ROTOR_PARAMETERS = ("J",)
 #: changes whenever the derivation or the printed code changes (the caches key on it)
-DERIVATION_VERSION = 1
+DERIVATION_VERSION = 2
 
 
 @dataclass(frozen=True)
@@ -165,17 +165,31 @@ def derive_chain(n_platforms: int, rotors: tuple[int, ...] = ()) -> ChainDerivat
     gradient = [R.diff(v) for v in DQ]
     D = [[gradient[a].diff(DQ[b]) for b in range(size)] for a in range(size)]
 
-    def matrix(rows):
-        return sp.Matrix([[e.as_expr() for e in row] for row in rows])
+    # reduce modulo cos^2 + sin^2 = 1 (a Groebner basis: the leading terms are coprime), so
+    # that every output is in one normal form with fewer terms
+    circle = [C[i] ** 2 + S[i] ** 2 - 1 for i in range(n)]
 
-    return ChainDerivation(n, tuple(rotors), q, dq, parameters, cos_sin, T.as_expr(),
-                           matrix(M), sp.Matrix([e.as_expr() for e in h]), matrix(A),
-                           sp.Matrix([e.as_expr() for e in a_bias]), matrix(D))
+    def expr(element):
+        return element.rem(circle).as_expr() if n else element.as_expr()
+
+    def matrix(rows):
+        return sp.Matrix([[expr(e) for e in row] for row in rows])
+
+    return ChainDerivation(n, tuple(rotors), q, dq, parameters, cos_sin, expr(T),
+                           matrix(M), sp.Matrix([expr(e) for e in h]), matrix(A),
+                           sp.Matrix([expr(e) for e in a_bias]), matrix(D))
 
 
 def generate_source(n_platforms: int, rotors: tuple[int, ...] = ()) -> str:
-    """The numpy source of one shape's two functions (q, dq absolute, p the parameter
-    vector): ``constraints(q, p) -> A`` and ``dynamics(q, dq, p) -> (M, h, a_bias, D)``."""
+    """The numpy source of one shape's three functions (q, dq absolute, p the parameter
+    vector): ``coefficients(p) -> k`` (every parameter combination, computed once per chain),
+    ``constraints(q, k) -> A`` and ``dynamics(q, dq, k) -> (M, h, a_bias, D)``.
+
+    Each output is split into monomials of the state (cos, sin of the headings and the
+    velocities) with coefficients that depend on the parameters alone, as the racer's
+    generated code is: a step then evaluates short sums of monomials times numbers."""
+    import sympy as sp
+
     d = derive_chain(n_platforms, tuple(rotors))
     n, k = len(d.q), d.n_platforms
     header = [
@@ -197,15 +211,53 @@ def generate_source(n_platforms: int, rotors: tuple[int, ...] = ()) -> str:
                 + [("h", (a,), d.h[a]) for a in range(n)]
                 + [("a_bias", (a,), d.a_bias[a]) for a in range(k)]
                 + [("D", (a, b), d.D[a, b]) for a in range(n) for b in range(n)])
+    state = [g for pair in d.cos_sin for g in pair] + list(d.dq)
+    combinations: dict[sp.Expr, sp.Symbol] = {}
+
+    def split(outputs):
+        out = []
+        for name, index, expression in outputs:
+            if expression == 0:
+                continue
+            total = sp.Integer(0)
+            for monomial, coefficient in sp.Poly(expression, *state).terms():
+                symbol = combinations.setdefault(coefficient,
+                                                 sp.Symbol(f"k[{len(combinations)}]"))
+                total += symbol * sp.Mul(*(g**e for g, e in zip(state, monomial, strict=True)))
+            out.append((name, index, total))
+        return out
+
+    constraints, dynamics = split(constraints), split(dynamics)
     shapes = {"A": (k, n), "M": (n, n), "h": (n,), "a_bias": (k,), "D": (n, n)}
     functions = [
-        _function(d, "constraints", "q, p", False, constraints, shapes,
+        _coefficient_function(d, combinations),
+        _function(d, "constraints", "q, k", False, constraints, shapes,
                   "A: the constraint rows (n_i . v_Ci = A q')"),
-        _function(d, "dynamics", "q, dq, p", True, dynamics, shapes,
+        _function(d, "dynamics", "q, dq, k", True, dynamics, shapes,
                   "(M, h, a_bias, D): M q'' + h = Q, d(A q')/dt = A q'' + a_bias, "
                   "R = q'^T D q' / 2"),
     ]
     return "\n".join(header) + "\n\n\n" + "\n\n\n".join(functions)
+
+
+def _coefficient_function(d: ChainDerivation, combinations: dict) -> str:
+    import sympy as sp
+    from sympy.printing.numpy import NumPyPrinter
+
+    expressions = list(combinations)
+    replacements, reduced = sp.cse(expressions, symbols=sp.numbered_symbols("w"))
+    printer = NumPyPrinter({"fully_qualified_modules": True})
+    used = set().union(*(e.free_symbols for e in expressions)) if expressions else set()
+    lines = ["def coefficients(p):",
+             '    """The parameter combinations k of the other functions, from the parameter '
+             'vector."""']
+    lines += [f"    {s.name} = p[{i}]" for i, s in enumerate(d.parameters) if s in used]
+    for symbol, expression in replacements:
+        lines.append(f"    {symbol} = {_print(printer, expression)}")
+    lines.append(f"    k = numpy.zeros({len(expressions)})")
+    lines += [f"    k[{i}] = {_print(printer, e)}" for i, e in enumerate(reduced)]
+    lines.append("    return k")
+    return "\n".join(lines) + "\n"
 
 
 def _function(d: ChainDerivation, name: str, arguments: str, velocities: bool,
@@ -213,8 +265,7 @@ def _function(d: ChainDerivation, name: str, arguments: str, velocities: bool,
     import sympy as sp
     from sympy.printing.numpy import NumPyPrinter
 
-    names = list(dict.fromkeys(o[0] for o in outputs))
-    outputs = [o for o in outputs if o[2] != 0]
+    names = list(dict.fromkeys(o[0] for o in outputs)) or ["A"]
     replacements, reduced = sp.cse([o[2] for o in outputs], symbols=sp.numbered_symbols("w"))
     printer = NumPyPrinter({"fully_qualified_modules": True})
     used = set().union(*(o[2].free_symbols for o in outputs)) if outputs else set()
@@ -225,14 +276,15 @@ def _function(d: ChainDerivation, name: str, arguments: str, velocities: bool,
                       f"    {s.name} = math.sin(q[{2 + i}])"]
     if velocities:
         lines += [f"    {s.name} = dq[{i}]" for i, s in enumerate(d.dq) if s in used]
-    lines += [f"    {s.name} = p[{i}]" for i, s in enumerate(d.parameters) if s in used]
     for symbol, expression in replacements:
         lines.append(f"    {symbol} = {_print(printer, expression)}")
-    lines += [f"    {out} = numpy.zeros({shapes[out]!r})" for out in names]
+    lines += [f"    {out} = numpy.zeros({shapes[out]!r})" for out in shapes
+              if out in names or name == "dynamics" and out != "A"]
     for (out, index, _), expression in zip(outputs, reduced, strict=True):
         where = ", ".join(map(str, index))
         lines.append(f"    {out}[{where}] = {_print(printer, expression)}")
-    lines.append(f"    return {', '.join(names)}")
+    returned = ["A"] if name == "constraints" else ["M", "h", "a_bias", "D"]
+    lines.append(f"    return {', '.join(returned)}")
     return "\n".join(lines) + "\n"
 
 
