@@ -57,7 +57,7 @@ JOINT_KINDS: tuple[str, ...] = ("prescribed", "torque", "servo", "passive")
 MAX_PLATFORMS = 12
 
 PLATFORM_KEYS = ("mass", "inertia", "wheel", "com", "front", "rear", "half_track",
-                 "wheel_radius", "kappa")
+                 "wheel_radius", "kappa", "formal")
 JOINT_KEYS = ("kind", "control", "stiffness", "damping")
 ROTOR_KEYS = ("platform", "inertia", "control")
 CHAIN_KEYS = ("platform", "joint", "rotor")
@@ -129,9 +129,10 @@ class Platform:
         return self.half_track or 0.0
 
     def as_dict(self) -> dict[str, Any]:
-        """Its ``[[platform]]`` table (unset optional positions left out)."""
+        """Its ``[[platform]]`` table (unset optional values left out, ``formal`` only when
+        True)."""
         out = {name: getattr(self, name) for name in PLATFORM_KEYS}
-        return {k: v for k, v in out.items() if v is not None}
+        return {k: v for k, v in out.items() if v is not None and (k != "formal" or v)}
 
 
 @dataclass(frozen=True)

@@ -5,9 +5,11 @@ from __future__ import annotations
 import re
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 import rollerracer as rr
+from rollerracer.analysis.newton import physical_realisation
 from rollerracer.chain import Chain, Joint, Platform, Rotor
 from rollerracer.controls import Harmonic, HarmonicTorque, Servo
 from rollerracer.engines.chain import simulate_chain
@@ -203,3 +205,24 @@ def test_the_vehicle_file_of_the_docs_reads_and_runs(tmp_path):
     assert chain.n_platforms == 3 and chain.freedom.free_velocities == 1
     run = simulate_chain(chain, 0.5, samples=5)
     assert abs(run.energy_residual[-1]) < 1e-8 * max(run["kinetic_energy"].max(), 1e-12)
+
+
+def test_a_formal_chain_round_trips():
+    # the paper's formal realisations have a negative central moment: kept through the table
+    s = rr.preset("fig3").scenario
+    chain = Chain.from_physical(physical_realisation(s.params, allow_formal=True), s.control)
+    assert min(p.inertia for p in chain.platforms) < 0
+    assert Chain.from_mapping(chain.as_dict()) == chain
+    assert "formal" not in Chain.from_physical(rr.preset("toy").scenario.vehicle,
+                                               s.control).as_dict()["platform"][0]
+
+
+def test_a_single_platform_is_a_chaplygin_sleigh():
+    # one platform, no joint: two free velocities; without friction and motors its energy is
+    # constant
+    sleigh = Chain([Platform(mass=1.0, inertia=0.1, wheel=0.0, com=0.3)], [])
+    assert sleigh.freedom.free_velocities == 2
+    run = simulate_chain(sleigh, 5.0, v1=0.2, omega=1.0, samples=51, rtol=1e-12, atol=1e-13)
+    T = run["kinetic_energy"]
+    assert np.max(np.abs(T - T[0])) < 1e-10 * T[0]
+    assert np.ptp(run["psi"]) > 0.1 and np.ptp(run["x"]) > 0.01

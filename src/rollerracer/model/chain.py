@@ -372,8 +372,8 @@ class ChainModel:
         horizon (``samples_per_period`` per longest period, at most ``max_samples``); a
         sign change of det K between two samples counts as a crossing."""
         c = self.chain
-        if any(not j.prescribed for j in c.joints):
-            return  # the shape follows the run: checked at every step instead
+        if not c.joints or any(not j.prescribed for j in c.joints):
+            return  # no shape, or it follows the run: checked at every step instead
         controls = [j.control for j in c.joints]
         periods = {float(k.period) for k in controls}
         if all(isinstance(k, PeriodicControl) for k in controls) and len(periods) == 1:
