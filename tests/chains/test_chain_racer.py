@@ -17,7 +17,9 @@ import pytest
 import rollerracer as rr
 from rollerracer.analysis.newton import physical_realisation
 from rollerracer.chain import Chain
+from rollerracer.controls import Harmonic
 from rollerracer.engines.chain import simulate_chain
+from rollerracer.errors import SingularControlError
 from rollerracer.model.chain import ChainModel
 from rollerracer.model.hinge import Hinge
 from rollerracer.model.model import Model
@@ -95,3 +97,19 @@ def test_pointwise_the_chain_equations_are_the_reduced_equation(name):
         assert e.lambdas[1] == pytest.approx(-float(lam2), abs=1e-11 * scale)
         torque = float(Hinge(racer).torque(phi, dphi, ddphi, v1))
         assert e.mu[0] == pytest.approx(torque, abs=1e-11 * (1.0 + abs(torque)))
+
+
+def test_the_racers_singular_angle_is_the_chains_singular_shape():
+    # S1 = c1 cos(phi) + c2 vanishes at cos(phi) = -c2/c1 (toy: phi = 1.9106...): the racer
+    # refuses a gait through it, and the chain's velocity system is singular exactly there
+    s = rr.preset("toy").scenario
+    p = s.vehicle
+    through = Harmonic(alpha=2.0, Omega=1.0)
+    with pytest.raises(SingularControlError):
+        rr.simulate(s.replace(control=through, t_end=5.0), engine="ode")
+    with pytest.raises(SingularControlError, match="singular shape"):
+        simulate_chain(Chain.from_physical(p, through), 5.0)
+    model = ChainModel(Chain.from_physical(p, s.control))
+    root = np.arccos(-p.c2 / p.c1)
+    assert model.singularity_ratio(np.array([0.0, 0.0, 0.7, root])) < 1e-15
+    assert model.singularity_ratio(np.array([0.0, 0.0, 0.7, root - 0.05])) > 1e-3
