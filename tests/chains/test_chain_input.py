@@ -7,6 +7,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from scipy.integrate import solve_ivp
 
 import rollerracer as rr
 from rollerracer.analysis.newton import physical_realisation
@@ -217,12 +218,20 @@ def test_a_formal_chain_round_trips():
                                                s.control).as_dict()["platform"][0]
 
 
-def test_a_single_platform_is_a_chaplygin_sleigh():
-    # one platform, no joint: two free velocities; without friction and motors its energy is
-    # constant
-    sleigh = Chain([Platform(mass=1.0, inertia=0.1, wheel=0.0, com=0.3)], [])
+def test_a_single_platform_is_the_chaplygin_sleigh():
+    # one platform, no joint: two free velocities.  Reference: the classical equations of the
+    # Chaplygin sleigh (e.g. Bloch, Nonholonomic Mechanics and Control, sec. 1.7), with v the
+    # speed of the knife-edge contact along the sleigh and the centre of mass a ahead of it:
+    # v' = a omega^2, (I + m a^2) omega' = -m a v omega; integrated here by solve_ivp
+    m, inertia, a = 1.0, 0.1, 0.3
+    sleigh = Chain([Platform(mass=m, inertia=inertia, wheel=0.0, com=a)], [])
     assert sleigh.freedom.free_velocities == 2
-    run = simulate_chain(sleigh, 5.0, v1=0.2, omega=1.0, samples=51, rtol=1e-12, atol=1e-13)
+    t = np.linspace(0.0, 5.0, 51)
+    run = simulate_chain(sleigh, 5.0, v1=0.2, omega=1.0, t_eval=t, rtol=1e-12, atol=1e-13)
+    reference = solve_ivp(
+        lambda _, y: [a * y[1] ** 2, -m * a * y[0] * y[1] / (inertia + m * a * a)],
+        (0.0, 5.0), [0.2, 1.0], t_eval=t, method="DOP853", rtol=1e-12, atol=1e-13)
+    assert np.max(np.abs(run["v1"] - reference.y[0])) < 1e-10
+    assert np.max(np.abs(run["omega"] - reference.y[1])) < 1e-10
     T = run["kinetic_energy"]
     assert np.max(np.abs(T - T[0])) < 1e-10 * T[0]
-    assert np.ptp(run["psi"]) > 0.1 and np.ptp(run["x"]) > 0.01
