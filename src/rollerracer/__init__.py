@@ -18,8 +18,10 @@ from __future__ import annotations
 from . import controls, errors, units
 from ._version import __version__
 from .analysis import analyze
+from .chain import Chain
 from .control import Control, Fourier, Harmonic
 from .engines import ODE, Engine, Periodic, Problem, engine_names, register_engine
+from .engines.chain import ChainRun, simulate_chain
 from .errors import (
     BudgetError,
     ConfigError,
@@ -72,4 +74,7 @@ __all__ = [
     "simulate",
     "analyze",
     "Trajectory",
+    "Chain",
+    "ChainRun",
+    "simulate_chain",
 ]
