@@ -122,7 +122,7 @@ def parameter_vector(chain: Chain) -> np.ndarray:
     return np.array(values)
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class Evaluation:
     """Everything the model knows at one instant (relative coordinates)."""
 
@@ -165,8 +165,8 @@ class ChainModel:
                        if rot.prescribed]
         vehicle_free = 2 - len(c.prescribed_joints)
         free_rotors = [2 + n + j for j, rot in enumerate(c.rotors) if not rot.prescribed]
-        scale = max([abs(v) for p in c.platforms for v in (p.wheel, p.com, p.front or 0.0,
-                                                            p.rear or 0.0)] + [1e-300])
+        scale = max(abs(v) for p in c.platforms for v in (p.wheel, p.com, p.front or 0.0,
+                                                           p.rear or 0.0)) or 1.0
         sets = object.__setattr__
         sets(self, "P", P)
         sets(self, "size", size)
