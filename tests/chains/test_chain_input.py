@@ -235,3 +235,21 @@ def test_a_single_platform_is_the_chaplygin_sleigh():
     assert np.max(np.abs(run["omega"] - reference.y[1])) < 1e-10
     T = run["kinetic_energy"]
     assert np.max(np.abs(T - T[0])) < 1e-10 * T[0]
+
+
+@pytest.mark.parametrize(("options", "message"), [
+    (dict(omega=0.5), r"omega_0 = 0.5 is not free: with 1 prescribed joint"),
+    (dict(phi={1: 0.1}), "phi_0 of joint 1 = 0.1: a prescribed joint starts where"),
+    (dict(phi={3: 0.1}), "phi_0 is given for joint 3; the joints are 1 to 1"),
+    (dict(v1=float("inf")), "v1_0 must be finite, got inf"),
+    (dict(method="Euler"), "method must be one of .*got 'Euler'"),
+    (dict(rtol=2.0), r"rtol must lie in \(0, 1\), got 2.0"),
+    (dict(samples=1), "samples must be an integer >= 2, got 1"),
+    (dict(chi={1: 0.3}), r"chi_0 is given for rotor 1; torque-driven rotors: \[\]"),
+])
+def test_bad_initial_values_and_options_are_refused(options, message):
+    s = rr.preset("toy").scenario
+    with pytest.raises(InvalidParameterError, match=message):
+        simulate_chain(Chain.from_physical(s.vehicle, s.control), 1.0, **options)
+    with pytest.raises(InvalidParameterError, match="t_end must be > 0, got 0.0"):
+        simulate_chain(Chain.from_physical(s.vehicle, s.control), 0.0)

@@ -163,8 +163,8 @@ def simulate_chain(
     The initial state: ``v1`` (speed of the point s = 0 of platform 1 along platform 1),
     ``omega`` (theta_1', only when no joint is prescribed), the heading ``psi`` and position
     ``x, y``, the angles ``phi = {joint: angle}`` of non-prescribed joints (default 0; a
-    servo's: its reference at t = 0), the
-    angles and rates ``chi``, ``dchi = {rotor: value}`` of torque-driven rotors.
+    servo's: its reference at t = 0), the angles and rates ``chi``, ``dchi = {rotor: value}``
+    of torque-driven rotors.  ``model``: a :class:`ChainModel` of ``chain`` to reuse.
 
     Raises:
         SingularControlError: the constraints degenerate (before the run, for a chain whose
@@ -182,6 +182,8 @@ def simulate_chain(
     max_steps = integer_at_least("max_steps", max_steps, 1)
     times = _times(t_end, samples, t_eval)
     model = model or ChainModel(chain)
+    if model.chain != chain:
+        raise InvalidParameterError("the model given is that of another chain")
     model.check_shape_path(t_end)
     q0, u0 = _initial(model, v1, omega, psi, x, y, phi, chi, dchi)
     nq, nu = q0.size, u0.size
