@@ -270,6 +270,7 @@ def _assert_cli_exits_cleanly(capsys, argv):
     event(f"exit {code}")
     if code != 0:
         assert_one_line_error(code, err)
+    return code, err
 
 
 @settings(max_examples=100, **FUZZ)
@@ -517,18 +518,33 @@ TEXT_EDGES = ["0", "-0.0", "1e-300", "-1", "1e300", "-1e300", "1e8", "nan", "inf
 HINGE_PRESETS = ("servo_fig3", "torque_fig9")
 
 
+#: True one time in eight (sampled_from draws evenly; integers() would favour its bounds)
+_ONE_IN_EIGHT = st.sampled_from([False] * 7 + [True])
+
+
+def _value(ordinary):
+    """An ordinary value as text, or one time in eight an edge: a case draws several options,
+    and with even shares nearly every case would be refused for one of them."""
+    return _ONE_IN_EIGHT.flatmap(
+        lambda edge: st.sampled_from(TEXT_EDGES) if edge else ordinary.map(str))
+
+
+def _rare(valid, invalid):
+    """One of ``valid``, or one time in eight one of ``invalid`` (kept rare, as the edges)."""
+    return _ONE_IN_EIGHT.flatmap(
+        lambda rare: st.sampled_from(invalid) if rare else st.sampled_from(valid))
+
+
 def _opt(name, ordinary, flag=False):
-    """[] (option absent), [name=ordinary] or [name=edge]; a flag is absent or present."""
+    """[] (option absent) or [name=value]; a flag is absent or present."""
     if flag:
         return st.sampled_from([[], [name]])
-    value = st.one_of(ordinary.map(str), st.sampled_from(TEXT_EDGES))
-    return st.one_of(st.just([]), value.map(lambda v: [f"{name}={v}"]))
+    return st.one_of(st.just([]), _value(ordinary).map(lambda v: [f"{name}={v}"]))
 
 
 def _given(name, ordinary):
-    """[name=ordinary] or [name=edge]: an option always given (its default is a long job)."""
-    return st.one_of(ordinary.map(str), st.sampled_from(TEXT_EDGES)).map(
-        lambda v: [f"{name}={v}"])
+    """[name=value]: an option always given (its default is a long job)."""
+    return _value(ordinary).map(lambda v: [f"{name}={v}"])
 
 
 def _argv(command, *options):
@@ -536,23 +552,23 @@ def _argv(command, *options):
 
 
 _small = st.floats(0.05, 3.0).map(lambda v: f"{v:.3g}")
-_set_items = st.lists(st.tuples(st.sampled_from(["alpha", "Omega", "beta", "k1", "J2", "c2",
-                                                 "v1_0", "phi_0", "a1", "kp", "bias"]),
-                                st.one_of(_small, st.sampled_from(TEXT_EDGES))),
+_set_items = st.lists(st.tuples(_rare(["alpha", "Omega", "beta", "k1", "J2", "c2", "v1_0",
+                                       "phi_0"], ["a1", "kp", "bias"]),  # preset-specific
+                                _value(_small)),
                       max_size=2).map(lambda items: [f"--set={k}={v}" for k, v in items])
-_presets = st.sampled_from([*preset_names(), *HINGE_PRESETS, "nope"])
-_t_end = st.one_of(_small, st.sampled_from(TEXT_EDGES)).map(lambda v: [f"--t-end={v}"])
+_presets = _rare([*preset_names(), *HINGE_PRESETS], ["nope"])
+_t_end = _given("--t-end", _small)
 _problem = (_opt("--preset", _presets), _set_items, _t_end)
 _outs = {  # file names, ordinary and not, per command ({tmp}: a fresh folder per case)
-    "simulate": ["x.csv", "x.nc", "x.txt", "missing/x.csv", "n" * 300 + ".csv"],
-    "plot": ["p.png", "p.svg", "p.txt", "n" * 300 + ".png"],
-    "animate": ["a.gif", "a.mp4", "a.avi", "n" * 300 + ".gif"],
-    "optimize": ["best.toml", "missing/best.toml"],
+    "simulate": (["x.csv", "x.nc"], ["x.txt", "missing/x.csv", "n" * 300 + ".csv"]),
+    "plot": (["p.png", "p.svg"], ["p.txt", "n" * 300 + ".png"]),
+    "animate": (["a.gif", "a.mp4"], ["a.avi", "n" * 300 + ".gif"]),
+    "optimize": (["best.toml"], ["missing/best.toml"]),
 }
 
 
 def _out(command):
-    return st.sampled_from(_outs[command]).map(lambda name: [f"--out={{tmp}}/{name}"])
+    return _rare(*_outs[command]).map(lambda name: [f"--out={{tmp}}/{name}"])
 
 
 COMMAND_CASES = st.one_of(
@@ -563,35 +579,31 @@ COMMAND_CASES = st.one_of(
           _opt("--mu", st.floats(0.0, 1.0)), st.one_of(st.just([]), _out("simulate"))),
     _argv("analyze", *_problem, _opt("--json", None, flag=True),
           _opt("--max-periods", st.integers(1, 500))),
-    _argv("slip", *_problem, st.one_of(st.floats(0.05, 1.0), st.sampled_from(TEXT_EDGES)).map(
-              lambda v: [f"--mu={v}"]),
-          st.sampled_from([[], ["--normal-loads", "1", "1"], ["--normal-loads", "1"],
-                           ["--normal-loads", "1e300", "-1"]])),
+    _argv("slip", *_problem, _given("--mu", st.floats(0.05, 1.0)),
+          _rare([["--normal-loads", "1", "1"], ["--normal-loads", "15", "15"]],
+                [[], ["--normal-loads", "1"], ["--normal-loads", "1e300", "-1"]])),
     _argv("plot", *_problem,
-          _opt("--quantity", st.sampled_from(["v1", "omega,lambda1", "trajectory", "torque",
-                                              "energy", "bogus"])),
+          _opt("--quantity", _rare(["v1", "omega,lambda1", "trajectory", "torque", "energy"],
+                                   ["bogus"])),
           _opt("--samples", st.integers(2, 300)), _opt("--t-start", _small),
           _opt("--t-stop", _small), _opt("--xlim", st.sampled_from(["-1,1", "0,1e-320"])),
-          _opt("--ylim", st.sampled_from(["-1e307,1e307", "1,-1", "1,2,3"])),
+          _opt("--ylim", _rare(["-1e307,1e307", "-2,2"], ["1,-1", "1,2,3"])),
           _opt("--aspect", st.sampled_from(["equal", "auto"])), _out("plot")),
     _argv("animate", *_problem, _given("--fps", st.integers(1, 4)),
           _given("--duration", st.floats(0.3, 1.0)), _given("--size", st.integers(64, 96)),
           st.just(["--quiet"]), _out("animate")),
-    _argv("optimize", _opt("--preset", st.sampled_from(["fig3", "fig4a", "toy", "nope"])),
+    _argv("optimize", _opt("--preset", _rare(["fig3", "fig4a", "toy"], ["nope"])),
           _set_items, _opt("--objective", st.sampled_from(["speed_gain", "attractor_speed"])),
-          st.one_of(st.integers(1, 2), st.sampled_from(TEXT_EDGES)).map(
-              lambda v: [f"--harmonics={v}"]),
-          st.one_of(st.integers(1, 2), st.sampled_from(TEXT_EDGES)).map(
-              lambda v: [f"--starts={v}"]),
+          _given("--harmonics", st.integers(1, 2)), _given("--starts", st.integers(1, 2)),
           _opt("--phi-max", st.floats(0.2, 1.0)), _opt("--s1-min", st.floats(0.05, 0.5)),
           _opt("--dphi-max", st.floats(0.2, 2.0)), _opt("--a0", st.floats(-0.3, 0.3)),
           _opt("--seed", st.integers(0, 10)), st.one_of(st.just([]), _out("optimize"))),
     _argv("explore", _opt("--port", st.integers(0, 70000)), _opt("--preset", _presets),
-          _opt("--engine", st.sampled_from(["periodic", "ode", "auto", "warp"])),
+          _opt("--engine", _rare(["periodic", "ode", "auto"], ["warp"])),
           st.just(["--no-browser"])),
-    _argv("reproduce", _opt("--format", st.sampled_from(["png", "svg,pdf", "bmp", ","])),
+    _argv("reproduce", _opt("--format", _rare(["png", "svg,pdf"], ["bmp", ","])),
           _opt("--jobs", st.integers(0, 3)),
-          _opt("--search", st.sampled_from(["quick", "full", "none", "all"])),
+          _opt("--search", _rare(["quick", "full", "none"], ["all"])),
           st.just(["--out={tmp}/figures", "--quiet"])),
 )
 
@@ -639,6 +651,9 @@ def test_every_command_exits_0_or_2_with_one_line_thoroughly(capsys, monkeypatch
     monkeypatch.setattr(rollerracer.paper, "reproduce", _reproduce_checks_only)
     with tempfile.TemporaryDirectory() as tmp:
         case = [a.replace("{tmp}", tmp) for a in argv]
-        _assert_cli_exits_cleanly(capsys, case)
+        code, err = _assert_cli_exits_cleanly(capsys, case)
+        event(f"{argv[0]}: exit {code}")
+        if code:
+            event(err.split(":")[2].strip()[:40] if err.count(":") > 2 else err[:40])
         leftovers = [f for f in os.listdir(tmp) if f.endswith(".tmp")]
         assert not leftovers, leftovers
