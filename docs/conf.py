@@ -46,7 +46,7 @@ API_MODULES = [
     "rollerracer", "rollerracer.errors", "rollerracer.units", "rollerracer.controls",
     "rollerracer.engines", "rollerracer.model", "rollerracer.analysis", "rollerracer.studies",
     "rollerracer.plotting", "rollerracer.paper", "rollerracer.explorer", "rollerracer.numerics",
-    "rollerracer.cli",
+    "rollerracer.export", "rollerracer.cli",
 ]
 
 project = "rollerracer"

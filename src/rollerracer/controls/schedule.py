@@ -133,10 +133,13 @@ def _smoothstep(u: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
 class Schedule(AngleControl):
     """Gait segments run one after the other, joined by C² blends (module docstring).
 
-    Attributes:
-        segments: the segments, in order (at least one).
-        blend: the blend time at each junction (> 0, at most the incoming segment's length);
-            None: half the incoming segment's length or period, the shorter.
+    Attributes
+    ----------
+    segments
+        the segments, in order (at least one).
+    blend
+        the blend time at each junction (> 0, at most the incoming segment's length);
+        None: half the incoming segment's length or period, the shorter.
     """
 
     kind = "schedule"

@@ -166,11 +166,15 @@ def simulate_chain(
     servo's: its reference at t = 0), the angles and rates ``chi``, ``dchi = {rotor: value}``
     of torque-driven rotors.  ``model``: a :class:`ChainModel` of ``chain`` to reuse.
 
-    Raises:
-        SingularControlError: the constraints degenerate (before the run, for a chain whose
-            joints are all prescribed, or at the step where it happens).
-        InvalidParameterError: a bad option or initial value (quoted).
-        BudgetError: more than ``max_steps`` solver steps.
+    Raises
+    ------
+    SingularControlError
+        The constraints degenerate (before the run, for a chain whose joints are all
+        prescribed, or at the step where it happens).
+    InvalidParameterError
+        A bad option or initial value (quoted).
+    BudgetError
+        More than ``max_steps`` solver steps.
     """
     t_end = finite_float("t_end", t_end)
     if not t_end > 0:
