@@ -20,6 +20,8 @@ turning times of :mod:`rollerracer.model.turns`).
 from __future__ import annotations
 
 import contextlib
+import dataclasses
+from collections.abc import Sequence
 from typing import Any
 
 import numpy as np
@@ -118,6 +120,7 @@ def simulate(
     y_0: float | None = None,
     phi_0: float | None = None,
     dphi_0: float | None = None,
+    sensitivities: Sequence[str] | None = None,
     **engine_options: Any,
 ) -> Trajectory:
     """Integrate the Roller Racer over the horizon of ``scenario``.
@@ -140,6 +143,10 @@ def simulate(
     **engine_options
         Options of the named engine, e.g. ``rtol=1e-12`` or ``method="Radau"``; an option the
         engine does not have is an :class:`InvalidParameterError` (never ignored).
+    sensitivities
+        Parameter names (``["k1", "alpha", "v1_0"]``): the run also carries the exact
+        derivatives of v1, psi, x, y, omega, v2 with respect to them,
+        ``traj.sensitivity("x", "k1")`` (the ``ode`` engine; docs/sensitivity.md).
     """
     legacy = {"v1_0": v1_0, "psi_0": psi_0, "x_0": x_0, "y_0": y_0, "phi_0": phi_0,
               "dphi_0": dphi_0}  # fmt: skip
@@ -154,10 +161,11 @@ def simulate(
                 "(scenario.replace(...) or scenario.with_overrides({...}))"
             )
         return run_scenario(scenario, engine=engine, samples=samples, t_eval=t_eval,
-                            **engine_options)  # fmt: skip
+                            sensitivities=sensitivities, **engine_options)  # fmt: skip
     problem = scenario_from_arguments(scenario, control, t_end, state, friction, legacy)
     trajectory = run_scenario(problem, engine=engine, samples=samples, t_eval=t_eval,
-                              label=False, **engine_options)  # fmt: skip
+                              label=False, sensitivities=sensitivities,
+                              **engine_options)  # fmt: skip
     return trajectory
 
 
@@ -179,9 +187,13 @@ def scenario_from_arguments(params: Any, control: Any, t_end: Any, state: State 
 
 def run_scenario(scenario: Scenario, *, engine: str | Engine = "auto",
                  samples: int | None = None, t_eval: ArrayLike | None = None,
-                 label: bool = True, **engine_options: Any) -> Trajectory:
+                 label: bool = True, sensitivities: Sequence[str] | None = None,
+                 **engine_options: Any) -> Trajectory:
     """The run of ``scenario`` (what :func:`simulate` does once it has a scenario)."""
     times = sample_times(scenario.t_end, samples, t_eval, scenario.t0)
+    if sensitivities:
+        engine, engine_options = _with_sensitivities(scenario, engine, engine_options,
+                                                     sensitivities)  # fmt: skip
     if isinstance(scenario.control, Feedback):
         return run_feedback(scenario, times, lambda control, state, piece, start: _run_segment(
             scenario, control, state, piece, engine, engine_options, start))
@@ -194,6 +206,24 @@ def run_scenario(scenario: Scenario, *, engine: str | Engine = "auto",
         with contextlib.suppress(ConfigError):  # a duck-typed control has no TOML table
             info["scenario"] = scenario.dumps()  # the whole problem: the file runs again
     return trajectory.replace(info=info)
+
+
+def _with_sensitivities(scenario: Scenario, engine: str | Engine, options: dict[str, Any],
+                        names: Sequence[str]) -> tuple[str | Engine, dict[str, Any]]:
+    """The engine (and options) of a run with sensitivities: the ``ode`` engine only, from
+    t0 = 0 (a later start runs a shifted control whose coefficients are not the scenario's),
+    not a feedback control (InvalidParameterError saying so otherwise)."""
+    name = engine.name if isinstance(engine, Engine) else engine
+    if name not in ("auto", "ode"):
+        raise InvalidParameterError(
+            f"sensitivities are computed by the 'ode' engine only, got engine {name!r}")
+    if scenario.t0 != 0.0 or isinstance(scenario.control, Feedback):
+        what = (f"t0 = {scenario.t0!r}" if scenario.t0 != 0.0 else "a feedback control")
+        raise InvalidParameterError(
+            f"sensitivities need a run from t0 = 0 with a prescribed gait, got {what}")
+    if isinstance(engine, Engine):
+        return dataclasses.replace(engine, sensitivities=tuple(names)), options
+    return "ode", {**options, "sensitivities": tuple(names)}
 
 
 def _run_segment(scenario: Scenario, control: Any, initial: State, times: np.ndarray,

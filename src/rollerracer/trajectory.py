@@ -205,7 +205,7 @@ UNLABELLED = "custom (parameters given directly, no preset recorded)"
 #: First line of a CSV file written by :meth:`Trajectory.to_csv`.
 CSV_SIGNATURE = "# rollerracer trajectory"
 
-_META_FIELDS = ("params", "control", "stats", "events", "info")
+_META_FIELDS = ("params", "control", "stats", "events", "info", "sensitivities")
 #: the entries of :attr:`Trajectory.stats` that are also attributes of the trajectory
 _STAT_ATTRIBUTES = ("engine", "method", "rtol", "atol", "nfev")
 
@@ -380,6 +380,11 @@ class Trajectory:
     info
         further scalar metadata of the run (str, float or int values), e.g. which
         assumed parameters a column depends on.
+    sensitivities
+        the derivatives of columns with respect to parameters, keyed
+        ``"d(column)/d(parameter)"`` (read-only arrays of the columns' length; empty unless
+        the run was asked for them: ``simulate(..., sensitivities=[...])``); read one with
+        :meth:`sensitivity`.  They are not written to CSV or NetCDF files.
     """
 
     t: np.ndarray
@@ -399,6 +404,7 @@ class Trajectory:
     stats: Mapping[str, Any]
     events: tuple[Event, ...]
     info: Mapping[str, Any]
+    sensitivities: Mapping[str, np.ndarray]
 
     def __init__(
         self,
@@ -415,6 +421,7 @@ class Trajectory:
         extra: Mapping[str, Any] | None = None,
         info: Mapping[str, Any] | None = None,
         deferred: tuple[DeferredColumns, ...] | list[DeferredColumns] = (),
+        sensitivities: Mapping[str, Any] | None = None,
         **columns: Any,
     ) -> None:
         optional = dict(extra or {})
@@ -460,6 +467,8 @@ class Trajectory:
         object.__setattr__(self, "events", _events(events))
         # a live read-only view: a deferred group may add its note when it is computed
         object.__setattr__(self, "info", types.MappingProxyType(info_dict))
+        object.__setattr__(self, "sensitivities", types.MappingProxyType(
+            {key: _column_array(key, value, n) for key, value in (sensitivities or {}).items()}))
 
     def __getattr__(self, name: str) -> Any:
         # only called when normal lookup fails: optional columns
@@ -474,6 +483,25 @@ class Trajectory:
         if name in self.extra:
             return self.extra[name]
         raise KeyError(f"no column {name!r}; present: {', '.join(self.columns)}")
+
+    def sensitivity(self, column: str, parameter: str) -> np.ndarray:
+        """d(column)/d(parameter) at every sample (a run with ``sensitivities=[...]``).
+
+        Raises
+        ------
+        KeyError
+            the run has no such sensitivity (the message lists the parameters it has).
+        """
+        key = f"d({column})/d({parameter})"
+        if key not in self.sensitivities:
+            have = sorted({k.split("/d(", 1)[1][:-1] for k in self.sensitivities})
+            columns = sorted({k[2:].split(")/d(", 1)[0] for k in self.sensitivities})
+            raise KeyError(
+                f"no sensitivity {key!r}; this run has the columns {', '.join(columns) or '-'}"
+                f" by the parameters {', '.join(have) or '(none: simulate(..., '}"
+                f"{'' if have else 'sensitivities=[...]))'}"
+            )
+        return self.sensitivities[key]
 
     @property
     def engine(self) -> str:

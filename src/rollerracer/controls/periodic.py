@@ -17,7 +17,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike
 
-from .._validate import finite_float, positive
+from .._validate import check_keys, finite_float, positive
 from ..errors import InvalidParameterError
 from .base import PeriodicControl, register_control
 
@@ -28,6 +28,11 @@ def _coefficients(name: str, values: Any) -> tuple[float, ...]:
     if isinstance(values, str | bytes) or not hasattr(values, "__iter__"):
         raise InvalidParameterError(f"{name} must be a sequence of numbers, got {values!r}")
     return tuple(finite_float(f"{name}[{i}]", v) for i, v in enumerate(values))
+
+
+def _check_coefficients(control: Any, names: tuple[str, ...]) -> None:
+    """ConfigError naming a coefficient that ``control`` does not have."""
+    check_keys(names, control.coefficient_names(), f"coefficient(s) of a {control.kind} control")
 
 
 @register_control
@@ -100,6 +105,20 @@ class Harmonic(PeriodicControl):
     def shifted(self, offset: float) -> Fourier:
         """φ(t + offset), exactly, as a Fourier series."""
         return self.fourier().shifted(offset)
+
+    def coefficient_names(self) -> tuple[str, ...]:
+        """The coefficients :meth:`input_derivatives` differentiates by: alpha, Omega, beta."""
+        return ("alpha", "Omega", "beta")
+
+    def input_derivatives(self, t: ArrayLike, names: tuple[str, ...]) -> np.ndarray:
+        """d(φ, φ', φ'')/d(coefficient) at ``t``, exactly.
+
+        Returns an array of shape (len(names), 3, *t.shape); alpha is the series' ``sin[0]``
+        and beta its ``a0`` (:meth:`fourier`).
+        """
+        _check_coefficients(self, names)
+        series = {"alpha": "sin[0]", "beta": "a0", "Omega": "Omega"}
+        return self.fourier().input_derivatives(t, tuple(series[n] for n in names))
 
 
 @register_control
@@ -203,6 +222,39 @@ class Fourier(PeriodicControl):
     def fourier(self) -> Fourier:
         """Itself."""
         return self
+
+    def coefficient_names(self) -> tuple[str, ...]:
+        """The coefficients :meth:`input_derivatives` differentiates by: Omega, a0,
+        ``cos[i]`` and ``sin[i]`` (the i-th entry of ``cos``/``sin``, from 0)."""
+        return ("Omega", "a0", *(f"cos[{i}]" for i in range(len(self.cos))),
+                *(f"sin[{i}]" for i in range(len(self.sin))))  # fmt: skip
+
+    def input_derivatives(self, t: ArrayLike, names: tuple[str, ...]) -> np.ndarray:
+        """d(φ, φ', φ'')/d(coefficient) at ``t``, exactly.
+
+        Returns an array of shape (len(names), 3, *t.shape). With φ(t) = g(Ωt):
+        dφ/dΩ = t φ'/Ω, dφ'/dΩ = (φ' + t φ'')/Ω, dφ''/dΩ = (2 φ'' + t φ^(3))/Ω; each
+        harmonic's coefficient enters linearly.
+        """
+        _check_coefficients(self, names)
+        t = np.asarray(t, dtype=float)
+        out = np.zeros((len(names), 3, *t.shape))
+        c, s, a, b, w = self._terms(t)
+        for row, name in enumerate(names):
+            if name == "a0":
+                out[row, 0] = 1.0
+            elif name == "Omega":
+                d1, d2 = self.dphi(t), self.ddphi(t)
+                d3 = s @ (w**3 * a) - c @ (w**3 * b)
+                out[row] = np.stack((t * d1, d1 + t * d2, 2.0 * d2 + t * d3)) / self.Omega
+            else:
+                n = int(name[4:-1])
+                cn, sn, wn = c[..., n], s[..., n], w[n]
+                if name.startswith("cos"):
+                    out[row] = np.stack((cn, -wn * sn, -wn**2 * cn))
+                else:
+                    out[row] = np.stack((sn, wn * cn, -wn**2 * sn))
+        return out
 
     def shifted(self, offset: float) -> Fourier:
         """φ(t + offset), exactly: each harmonic's (a_n, b_n) rotated by nΩ offset."""

@@ -39,6 +39,7 @@ from .driver import (
     sample_dense,
     stability_steps,
 )
+from .sensitivity import SensitivitySystem, check_names
 
 __all__ = ["ODE", "METHODS", "check_tolerances", "check_solver_options", "DEFAULT_MAX_STEPS",
            "minimum_steps"]
@@ -91,12 +92,17 @@ class ODE(Engine):
         the step budget (an integer >= 1, default :data:`DEFAULT_MAX_STEPS`; see
         :mod:`.driver`): a run whose estimate exceeds it is refused before it starts, one
         that reaches it (or projects more than twice as much) stops with a BudgetError.
+    sensitivities
+        parameter names (default none): integrate the forward sensitivities of the state to
+        them beside it (:mod:`.sensitivity`); the trajectory then carries
+        ``traj.sensitivity(column, name)``.
     """
 
     method: str = "DOP853"
     rtol: float = 1e-10
     atol: float = 1e-12
     max_steps: int = DEFAULT_MAX_STEPS
+    sensitivities: tuple[str, ...] = ()
 
     name: ClassVar[str] = "ode"
     summary: ClassVar[str] = "step the equations with scipy's solve_ivp (any horizon)"
@@ -105,6 +111,7 @@ class ODE(Engine):
     def __post_init__(self) -> None:
         check_solver_options(self)
         object.__setattr__(self, "max_steps", check_budget("max_steps", self.max_steps))
+        object.__setattr__(self, "sensitivities", check_names(self.sensitivities))
 
     @classmethod
     def auto_preference(cls, problem: Problem, t_end: float) -> float | None:
@@ -151,10 +158,18 @@ class ODE(Engine):
             hint="use an implicit method (Radau, BDF, LSODA)"
             if _stiff(problem, t_end, self.method, self.rtol) else "",
         )  # fmt: skip
+        system = None
+        if self.sensitivities:
+            system = SensitivitySystem(problem, self.sensitivities, rhs, len(y0))
+            rhs, y0 = system.rhs, system.y0(y0)
         states = self._integrate(rhs, y0, times, budget)
+        sensitivities = {}
+        if system is not None:
+            states, sensitivities = system.split(times, states)
         stats = {"engine": self.name, "method": self.method, "rtol": self.rtol,
                  "atol": self.atol, "nfev": budget.nfev, **budget.stats()}
-        return kinematic_trajectory(model, control, times, states, stats=stats)
+        trajectory = kinematic_trajectory(model, control, times, states, stats=stats)
+        return trajectory.replace(sensitivities=sensitivities) if sensitivities else trajectory
 
     def _integrate(self, rhs, y0, times: np.ndarray, budget: StepBudget) -> np.ndarray:
         """Step the solver to t_end, sampling its dense output at ``times``; budgeted."""
