@@ -30,6 +30,7 @@ from numpy.typing import ArrayLike
 from ._validate import finite_float, integer_at_least
 from .controls import Feedback, PeriodicControl, shift_control
 from .engines import Engine, Problem, choose_engine, make_engine
+from .engines.sensitivity import check_names
 from .errors import ConfigError, IntegrationError, InvalidParameterError
 from .feedback_run import run_feedback
 from .model import Model
@@ -213,6 +214,7 @@ def _with_sensitivities(scenario: Scenario, engine: str | Engine, options: dict[
     """The engine (and options) of a run with sensitivities: the ``ode`` engine only, from
     t0 = 0 (a later start runs a shifted control whose coefficients are not the scenario's),
     not a feedback control (InvalidParameterError saying so otherwise)."""
+    names = check_names(names)
     name = engine.name if isinstance(engine, Engine) else engine
     if name not in ("auto", "ode"):
         raise InvalidParameterError(
@@ -222,8 +224,8 @@ def _with_sensitivities(scenario: Scenario, engine: str | Engine, options: dict[
         raise InvalidParameterError(
             f"sensitivities need a run from t0 = 0 with a prescribed gait, got {what}")
     if isinstance(engine, Engine):
-        return dataclasses.replace(engine, sensitivities=tuple(names)), options
-    return "ode", {**options, "sensitivities": tuple(names)}
+        return dataclasses.replace(engine, sensitivities=names), options
+    return "ode", {**options, "sensitivities": names}
 
 
 def _run_segment(scenario: Scenario, control: Any, initial: State, times: np.ndarray,
