@@ -113,12 +113,20 @@ class Harmonic(PeriodicControl):
     def input_derivatives(self, t: ArrayLike, names: tuple[str, ...]) -> np.ndarray:
         """d(φ, φ', φ'')/d(coefficient) at ``t``, exactly.
 
-        Returns an array of shape (len(names), 3, *t.shape); alpha is the series' ``sin[0]``
-        and beta its ``a0`` (:meth:`fourier`).
+        Returns an array of shape (len(names), 3, *t.shape): by alpha (sin, Ω cos, -Ω² sin
+        of Ωt), by beta (1, 0, 0), by Omega the derivatives of α sin Ωt, α Ω cos Ωt and
+        -α Ω² sin Ωt (written out here: the run's right-hand side calls this every step).
         """
         _check_coefficients(self, names)
-        series = {"alpha": "sin[0]", "beta": "a0", "Omega": "Omega"}
-        return self.fourier().input_derivatives(t, tuple(series[n] for n in names))
+        t = np.asarray(t, dtype=float)
+        a, w = self.alpha, self.Omega
+        s, c = np.sin(w * t), np.cos(w * t)
+        rows = {
+            "alpha": (s, w * c, -w**2 * s),
+            "beta": (np.ones_like(t), np.zeros_like(t), np.zeros_like(t)),
+            "Omega": (a * t * c, a * c - a * w * t * s, -2.0 * a * w * s - a * w**2 * t * c),
+        }
+        return np.array([rows[n] for n in names], dtype=float).reshape(len(names), 3, *t.shape)
 
 
 @register_control
