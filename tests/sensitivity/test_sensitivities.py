@@ -152,3 +152,27 @@ def test_refuses_a_later_start_and_names_a_missing_sensitivity():
     with pytest.raises(KeyError, match="by the parameters k1"):
         run.sensitivity("x", "alpha")
     assert rr.simulate(s, samples=3).sensitivities == {}
+
+
+def test_fig5_speed_gain_per_period_against_proposition_1():
+    # The speed gain per period of a frictionless run, v1(T) - v1(0) = -k T (Proposition 1,
+    # rollerracer.analysis.frictionless: the closed form of P and the spectral period map, no
+    # ODE), differentiated by Richardson differences of that closed form; the run's exact
+    # d v1(T)/dp is the same derivative (S(0) = 0 for a body or gait parameter).
+    from rollerracer.analysis.frictionless import frictionless
+
+    s = rr.preset("fig5").scenario
+    period = s.control.period
+    run = rr.simulate(s.with_overrides({"t_end": period}), engine="ode", rtol=1e-12,
+                      atol=1e-14, samples=3, sensitivities=["alpha", "eps", "c2"])
+    for name in ("alpha", "eps", "c2"):
+        value = _value(s, name)
+
+        def gain(v, name=name):
+            changed = s.with_overrides({name: v})
+            return frictionless(changed.params, changed.control).speed_gain_per_period
+
+        h = 1e-3 * abs(value)
+        d = [(gain(value + e) - gain(value - e)) / (2 * e) for e in (h, h / 2)]
+        reference = (4 * d[1] - d[0]) / 3
+        assert run.sensitivity("v1", name)[-1] == pytest.approx(reference, rel=1e-7), name

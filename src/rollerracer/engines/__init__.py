@@ -8,6 +8,9 @@ importing this package registers the engines shipped with rollerracer:
 * ``"skidding"`` -- :class:`Skidding`: stick/slip wheel pairs under Coulomb friction;
 * ``"torque"`` -- :class:`Torque`: the hinge driven by a torque or a servo.
 
+:mod:`.sensitivity` (:class:`SensitivitySystem`) adds the forward sensitivities of a run to
+the ``ode`` engine (``ODE(sensitivities=[...])``).
+
 A new engine is a new module that defines a frozen dataclass subclass of :class:`Engine`,
 decorates it with :func:`register_engine`, and is imported below.
 """
@@ -23,6 +26,7 @@ from .base import (
 )
 from .ode import ODE
 from .periodic import Periodic
+from .sensitivity import SensitivitySystem, parameter_names
 from .skidding import Skidding
 from .torque import Torque
 
@@ -38,4 +42,6 @@ __all__ = [
     "Periodic",
     "Skidding",
     "Torque",
+    "SensitivitySystem",
+    "parameter_names",
 ]
