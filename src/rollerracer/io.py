@@ -33,11 +33,13 @@ from typing import IO, Any
 from ._validate import check_keys
 from .controls import check_control_table
 from .errors import ConfigError, OutputError
+from .chain import CHAIN_KEYS
 from .params import PhysicalParams, ReducedParams
 from .state import INITIAL_KEYS
 
 __all__ = [
     "SECTIONS",
+    "CHAIN_ARRAYS",
     "TEXT_KEYS",
     "INITIAL_KEYS",
     "PARAM_KEYS",
@@ -68,7 +70,11 @@ PHYSICAL_KEYS: tuple[str, ...] = tuple(
 #: keys of the ``[floor]`` table (the Coulomb law of the ground)
 FLOOR_KEYS: tuple[str, ...] = ("mu", "normal_loads", "gravity")
 
-_TOP_LEVEL: tuple[str, ...] = (*TEXT_KEYS, "t0", "t_end", *SECTIONS)
+#: arrays of tables of a chain vehicle (issue 19: ``[[platform]]``, ``[[joint]]``,
+#: ``[[rotor]]``, read by :meth:`rollerracer.chain.Chain.from_mapping`)
+CHAIN_ARRAYS: tuple[str, ...] = CHAIN_KEYS
+
+_TOP_LEVEL: tuple[str, ...] = (*TEXT_KEYS, "t0", "t_end", *SECTIONS, *CHAIN_ARRAYS)
 
 
 def validate_config(data: Mapping[str, Any], where: str = "config") -> dict[str, Any]:
@@ -94,6 +100,18 @@ def validate_config(data: Mapping[str, Any], where: str = "config") -> dict[str,
         raise ConfigError(
             f"{where}: give [params] (the reduced parameters) or [physical] (masses, lengths "
             "and central moments, from which they follow), not both"
+        )
+    chain = [k for k in CHAIN_ARRAYS if k in data]
+    if chain and ("params" in data or "physical" in data):
+        raise ConfigError(
+            f"{where}: give a chain ([[platform]], [[joint]] tables) or [params]/[physical] "
+            f"(the racer), not both; got {', '.join(chain)} and "
+            f"{'[params]' if 'params' in data else '[physical]'}"
+        )
+    if chain and "control" in data:
+        raise ConfigError(
+            f"{where}: a chain has no [control] table: each joint's control is its "
+            "[joint.control] (and each rotor's [rotor.control])"
         )
     check_keys(data.get("initial", {}), INITIAL_KEYS, "key(s) in [initial]", where)
     check_keys(data.get("floor", {}), FLOOR_KEYS, "key(s) in [floor]", where)
@@ -147,8 +165,10 @@ def dumps_config(config: Mapping[str, Any]) -> str:
     import tomli_w
 
     config = validate_config(config)
-    ordered = {k: _plain(k, config[k]) for k in _TOP_LEVEL if k in config and k not in SECTIONS}
+    ordered = {k: _plain(k, config[k]) for k in _TOP_LEVEL
+               if k in config and k not in SECTIONS and k not in CHAIN_ARRAYS}
     ordered.update({k: _plain(k, config[k]) for k in SECTIONS if k in config})
+    ordered.update({k: _plain(k, config[k]) for k in CHAIN_ARRAYS if k in config})
     return tomli_w.dumps(ordered)
 
 

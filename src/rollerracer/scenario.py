@@ -24,6 +24,14 @@ scenario.
     mu = 0.3
     gravity = 9.81
 
+**Chains** (issue 19).  The vehicle may be a :class:`~rollerracer.chain.Chain`: its joints
+and rotors carry their own controls, so the scenario's ``control`` is None (one place for
+each control); the TOML then holds the chain's ``[[platform]]``, ``[[joint]]`` and
+``[[rotor]]`` tables at its top level instead of ``[params]``/``[physical]`` and
+``[control]``.  A chain scenario starts at t0 = 0 on the ideal knife edges (no floor), its
+``[initial]`` gives v1_0, psi_0, x_0, y_0 (the joints that are not prescribed start at 0, a
+servo's at its reference), and it is SI (dimensionless when a platform is ``formal``).
+
 ``Scenario.loads(s.dumps()) == s`` for every scenario with a loadable control (exactly: floats
 are written in their shortest exact form).
 
@@ -50,6 +58,7 @@ from pathlib import Path
 from typing import Any
 
 from ._validate import check_keys, finite_float
+from .chain import Chain
 from .controls import (
     ControlBase,
     control_from_mapping,
@@ -61,6 +70,7 @@ from .controls import (
 from .errors import ConfigError, InvalidParameterError
 from .friction import Coulomb
 from .io import (
+    CHAIN_ARRAYS,
     FLOOR_KEYS,
     INITIAL_KEYS,
     PARAM_KEYS,
@@ -123,6 +133,8 @@ class Provenance:
 
 
 def _default_units(vehicle: Any) -> str:
+    if isinstance(vehicle, Chain):
+        return "dimensionless" if any(p.formal for p in vehicle.platforms) else "SI"
     return "SI" if isinstance(vehicle, PhysicalParams) and not vehicle.formal else "dimensionless"
 
 
@@ -131,9 +143,11 @@ class Scenario:
     """One problem: vehicle, control, initial state, horizon, floor, units, provenance.
 
     Attributes:
-        vehicle: :class:`~rollerracer.params.ReducedParams` (the paper's) or
-            :class:`~rollerracer.params.PhysicalParams` (masses, lengths, central moments).
-        control: any control of :mod:`rollerracer.controls` (or a duck-typed angle control).
+        vehicle: :class:`~rollerracer.params.ReducedParams` (the paper's),
+            :class:`~rollerracer.params.PhysicalParams` (masses, lengths, central moments) or
+            a :class:`~rollerracer.chain.Chain` of N platforms (issue 19).
+        control: any control of :mod:`rollerracer.controls` (or a duck-typed angle control);
+            None for a chain, whose joints and rotors hold their controls.
         t_end: end of the horizon (> t0).
         state: the initial state at t0 (default: at rest at the origin).
         t0: start of the horizon (default 0).
@@ -145,7 +159,7 @@ class Scenario:
         provenance: where it comes from (:class:`Provenance`).
     """
 
-    vehicle: ReducedParams | PhysicalParams
+    vehicle: ReducedParams | PhysicalParams | Chain
     control: Any
     t_end: float
     state: State = State()
@@ -156,11 +170,14 @@ class Scenario:
     provenance: Provenance = Provenance()
 
     def __post_init__(self) -> None:
-        if not isinstance(self.vehicle, ReducedParams | PhysicalParams):
+        if not isinstance(self.vehicle, ReducedParams | PhysicalParams | Chain):
             raise InvalidParameterError(
-                f"vehicle must be ReducedParams or PhysicalParams, got {self.vehicle!r}"
+                f"vehicle must be ReducedParams, PhysicalParams or a Chain, got "
+                f"{self.vehicle!r}"
             )
-        if not (isinstance(self.control, ControlBase) or is_angle_control(self.control)
+        if isinstance(self.vehicle, Chain):
+            self._check_chain()
+        elif not (isinstance(self.control, ControlBase) or is_angle_control(self.control)
                 or is_torque_control(self.control)):
             raise InvalidParameterError(
                 f"control must be an angle or torque control, got {self.control!r}"
@@ -188,10 +205,47 @@ class Scenario:
             raise InvalidParameterError(f"provenance must be a Provenance, got "
                                         f"{self.provenance!r}")  # fmt: skip
 
+    def _check_chain(self) -> None:
+        """The rules of a chain scenario (see the module): no scenario control, t0 = 0, no
+        floor, no initial hinge angle, its own unit system."""
+        if self.control is not None:
+            raise InvalidParameterError(
+                "a chain's controls are those of its joints and rotors: give control=None, "
+                f"got {self.control!r}")
+        if self.t0 != 0:
+            raise InvalidParameterError(f"a chain scenario starts at t0 = 0, got {self.t0!r}")
+        if self.floor is not None:
+            raise InvalidParameterError(
+                f"a chain runs on ideal knife edges (no floor yet), got {self.floor!r}")
+        if self.state.phi is not None or self.state.dphi is not None:
+            raise InvalidParameterError(
+                "phi_0, dphi_0 are the racer's hinge; a chain's joints that are not "
+                f"prescribed start at 0 (a servo's at its reference), got {self.state!r}")
+        expected = _default_units(self.vehicle)
+        if self.units is not None and self.units != expected:
+            raise InvalidParameterError(
+                f"a chain scenario is in {expected!r} units (its platforms say so), got "
+                f"{self.units!r}")
+
     # -- what it is ------------------------------------------------------------------------
     @property
+    def chain(self) -> Chain | None:
+        """The vehicle when it is a :class:`~rollerracer.chain.Chain`, else None."""
+        return self.vehicle if isinstance(self.vehicle, Chain) else None
+
+    @property
     def params(self) -> ReducedParams:
-        """The reduced parameters of (2.6) (from the physical ones when those are given)."""
+        """The reduced parameters of (2.6) (from the physical ones when those are given).
+
+        Raises
+        ------
+        InvalidParameterError
+            The vehicle is a chain (it has no reduced parameters of the racer).
+        """
+        if isinstance(self.vehicle, Chain):
+            raise InvalidParameterError(
+                f"a chain of {self.vehicle.n_platforms} platforms has no reduced parameters "
+                "of the racer (the paper's J1 ... eps)")
         return self.vehicle.reduced() if isinstance(self.vehicle, PhysicalParams) \
             else self.vehicle
 
@@ -231,6 +285,8 @@ class Scenario:
     def override_keys(self) -> tuple[str, ...]:
         """The keys :meth:`with_overrides` accepts: the vehicle's fields, the control's scalar
         fields, the initial state, t0, t_end and the floor (mu, N1, N2, gravity)."""
+        if self.chain is not None:
+            return ("v1_0", "psi_0", "x_0", "y_0", "t_end")
         vehicle = PHYSICAL_KEYS if self.physical is not None else PARAM_KEYS
         control = flat_control_keys(self.control) if isinstance(self.control, ControlBase) \
             else ()
@@ -247,7 +303,8 @@ class Scenario:
             return self
         check_keys(mapping, self.override_keys(), "key(s)")
         changes: dict[str, Any] = {}
-        vehicle_keys = PHYSICAL_KEYS if self.physical is not None else PARAM_KEYS
+        vehicle_keys = () if self.chain is not None else \
+            PHYSICAL_KEYS if self.physical is not None else PARAM_KEYS
         vehicle = {k: v for k, v in mapping.items() if k in vehicle_keys}
         if vehicle:
             data = {**self.vehicle.as_dict(), **vehicle}
@@ -274,6 +331,10 @@ class Scenario:
     # -- TOML --------------------------------------------------------------------------------
     def as_config(self) -> dict[str, Any]:
         """The scenario as a configuration dict (what :meth:`dumps` writes)."""
+        if self.chain is not None:
+            config: dict[str, Any] = {"name": self.name, "t_end": self.t_end,
+                                      "initial": self.initial}
+            return {**config, **self.chain.as_dict()}
         if not isinstance(self.control, ControlBase) or self.control.kind == "feedback":
             raise ConfigError(
                 f"the control {self.control!r} has no configuration table (a feedback "
@@ -283,7 +344,7 @@ class Scenario:
                    if v is not None and k != "formal"}  # fmt: skip
         if self.units != _default_units(self.vehicle):
             vehicle[UNITS_KEY] = self.units
-        config: dict[str, Any] = {"name": self.name}
+        config = {"name": self.name}
         if self.t0:
             config["t0"] = self.t0
         config["t_end"] = self.t_end
@@ -307,6 +368,8 @@ class Scenario:
     def from_config(cls, config: Mapping[str, Any], where: str = "config") -> Scenario:
         """A scenario from a complete configuration (a vehicle table, [control], t_end)."""
         config = validate_config(config, where)
+        if any(k in config for k in CHAIN_ARRAYS):
+            return cls._chain_from_config(config, where)
         for key in ("t_end", "control"):
             if key not in config:
                 raise ConfigError(f"{where}: missing key {key!r}")
@@ -324,6 +387,55 @@ class Scenario:
             name=config.get("name", "custom"),
             provenance=Provenance(source=where if where != "config" else None),
         )
+
+    @classmethod
+    def _chain_from_config(cls, config: Mapping[str, Any], where: str) -> Scenario:
+        """A chain scenario from a configuration with ``[[platform]]`` ... tables."""
+        if "t_end" not in config:
+            raise ConfigError(f"{where}: missing key 't_end'")
+        if "floor" in config:
+            raise ConfigError(f"{where}: a chain runs on ideal knife edges: no [floor] table")
+        if "t0" in config and config["t0"] != 0:
+            raise ConfigError(f"{where}: a chain scenario starts at t0 = 0, got "
+                              f"{config['t0']!r}")
+        chain = Chain.from_mapping({k: config[k] for k in CHAIN_ARRAYS if k in config}, where)
+        initial = config.get("initial", {})
+        hinge = [k for k in ("phi_0", "dphi_0") if k in initial]
+        if hinge:
+            raise ConfigError(f"{where}: [initial] {', '.join(hinge)} are the racer's hinge; a "
+                              "chain's free joints start at 0")
+        return cls(vehicle=chain, control=None, t_end=config["t_end"],
+                   state=State.from_initial(initial), name=config.get("name", "custom"),
+                   provenance=Provenance(source=where if where != "config" else None))
+
+    @classmethod
+    def of_vehicle(cls, chain: Chain, t_end: float | None = None, *,
+                   source: str | None = None) -> Scenario:
+        """The scenario of a vehicle file alone: the chain from rest at the origin.
+
+        Parameters
+        ----------
+        chain
+            The vehicle.
+        t_end
+            The horizon; default :data:`DEFAULT_CHAIN_PERIODS` periods of the chain's
+            slowest control (:attr:`~rollerracer.chain.Chain.period`), or
+            :data:`DEFAULT_CHAIN_T_END` when none repeats.
+        source
+            Where the vehicle was read from (the provenance: "custom (FILE)").
+
+        Returns
+        -------
+        Scenario
+            With ``control=None`` and the default state.
+        """
+        if t_end is None:
+            period = chain.period
+            t_end = DEFAULT_CHAIN_PERIODS * period if math.isfinite(period) else \
+                DEFAULT_CHAIN_T_END
+        return cls(vehicle=chain, control=None, t_end=t_end,
+                   name=Path(source).stem if source else "custom",
+                   provenance=Provenance(source=source))
 
     @classmethod
     def loads(cls, text: str, where: str = "<string>") -> Scenario:
@@ -346,7 +458,14 @@ class Scenario:
         config = validate_config(config, where)
         changes: dict[str, Any] = {}
         complete = False
-        if "params" in config or "physical" in config:
+        if any(k in config for k in CHAIN_ARRAYS):  # a whole new vehicle
+            chain = Chain.from_mapping({k: config[k] for k in CHAIN_ARRAYS if k in config},
+                                       where)
+            changes.update(vehicle=chain, control=None, units=None, floor=None, t0=0.0,
+                           state=State(self.state.v1, self.state.psi, self.state.x,
+                                       self.state.y))
+            complete = True
+        elif "params" in config or "physical" in config:
             vehicle, units = _vehicle_from(config, self, where)
             table = config.get("physical", config.get("params"))
             required = _required(type(vehicle))
@@ -389,7 +508,7 @@ class Scenario:
     # -- internals ---------------------------------------------------------------------------
     def _flat(self) -> dict[str, Any]:
         """Every value by a flat key, for comparison and the list of changes."""
-        flat: dict[str, Any] = {k: v for k, v in self.vehicle.as_dict().items()}
+        flat: dict[str, Any] = _flatten(self.vehicle.as_dict())
         flat["units"] = self.units
         control = self.control.as_dict() if hasattr(self.control, "as_dict") else \
             {"kind": repr(self.control)}
@@ -422,6 +541,27 @@ class Scenario:
 
 
 _MISSING = object()
+
+#: periods of a chain's slowest control in the default horizon of a vehicle file
+DEFAULT_CHAIN_PERIODS = 10
+#: the default horizon of a vehicle file without a periodic control (s)
+DEFAULT_CHAIN_T_END = 10.0
+
+
+def _flatten(table: Mapping[str, Any], prefix: str = "") -> dict[str, Any]:
+    """A nested table (a chain's arrays of tables) by flat keys ``platform2.mass``,
+    ``joint1.control.alpha``; a flat table (the racer's parameters) unchanged."""
+    flat: dict[str, Any] = {}
+    for key, value in table.items():
+        name = f"{prefix}{key}"
+        if isinstance(value, Mapping):
+            flat.update(_flatten(value, f"{name}."))
+        elif isinstance(value, list) and value and all(isinstance(v, Mapping) for v in value):
+            for i, item in enumerate(value, start=1):
+                flat.update(_flatten(item, f"{name}{i}."))
+        else:
+            flat[name] = value
+    return flat
 
 
 def _required(cls: type) -> tuple[str, ...]:

@@ -28,6 +28,7 @@ from numpy.typing import ArrayLike
 from ._validate import finite_float, integer_at_least
 from .controls import Feedback, PeriodicControl, shift_control
 from .engines import Engine, Problem, choose_engine, make_engine
+from .engines.chain import ChainRun, simulate_chain
 from .errors import ConfigError, IntegrationError, InvalidParameterError
 from .feedback_run import run_feedback
 from .model import Model
@@ -119,7 +120,7 @@ def simulate(
     phi_0: float | None = None,
     dphi_0: float | None = None,
     **engine_options: Any,
-) -> Trajectory:
+) -> Trajectory | ChainRun:
     """Integrate the Roller Racer over the horizon of ``scenario``.
 
     Parameters
@@ -140,6 +141,14 @@ def simulate(
     **engine_options
         Options of the named engine, e.g. ``rtol=1e-12`` or ``method="Radau"``; an option the
         engine does not have is an :class:`InvalidParameterError` (never ignored).
+
+    Returns
+    -------
+    Trajectory or ChainRun
+        The racer's :class:`~rollerracer.trajectory.Trajectory`; for a scenario whose vehicle
+        is a :class:`~rollerracer.chain.Chain`, the
+        :class:`~rollerracer.engines.chain.ChainRun` of the ``chain`` engine (options
+        ``method``, ``rtol``, ``atol``, ``max_steps``), labelled as a trajectory is.
     """
     legacy = {"v1_0": v1_0, "psi_0": psi_0, "x_0": x_0, "y_0": y_0, "phi_0": phi_0,
               "dphi_0": dphi_0}  # fmt: skip
@@ -179,9 +188,11 @@ def scenario_from_arguments(params: Any, control: Any, t_end: Any, state: State 
 
 def run_scenario(scenario: Scenario, *, engine: str | Engine = "auto",
                  samples: int | None = None, t_eval: ArrayLike | None = None,
-                 label: bool = True, **engine_options: Any) -> Trajectory:
+                 label: bool = True, **engine_options: Any) -> Trajectory | ChainRun:
     """The run of ``scenario`` (what :func:`simulate` does once it has a scenario)."""
     times = sample_times(scenario.t_end, samples, t_eval, scenario.t0)
+    if scenario.chain is not None:
+        return _run_chain(scenario, times, engine, engine_options, label)
     if isinstance(scenario.control, Feedback):
         return run_feedback(scenario, times, lambda control, state, piece, start: _run_segment(
             scenario, control, state, piece, engine, engine_options, start))
@@ -194,6 +205,31 @@ def run_scenario(scenario: Scenario, *, engine: str | Engine = "auto",
         with contextlib.suppress(ConfigError):  # a duck-typed control has no TOML table
             info["scenario"] = scenario.dumps()  # the whole problem: the file runs again
     return trajectory.replace(info=info)
+
+
+#: the options of a chain's run (:func:`rollerracer.engines.chain.simulate_chain`)
+CHAIN_OPTIONS: tuple[str, ...] = ("method", "rtol", "atol", "max_steps")
+
+
+def _run_chain(scenario: Scenario, times: np.ndarray, engine: str | Engine,
+               options: dict[str, Any], label: bool) -> ChainRun:
+    """The run of a chain scenario: :func:`~rollerracer.engines.chain.simulate_chain` from
+    the scenario's state, labelled with its provenance, units and TOML."""
+    if engine not in ("auto", "chain"):
+        raise InvalidParameterError(
+            f"a chain runs on the 'chain' engine (or 'auto'), got engine={engine!r}")
+    unknown = sorted(set(options) - set(CHAIN_OPTIONS))
+    if unknown:
+        raise InvalidParameterError(
+            f"the chain engine has the options {', '.join(CHAIN_OPTIONS)}; got also "
+            f"{', '.join(unknown)}")
+    s = scenario.state
+    run = simulate_chain(scenario.chain, scenario.t_end, v1=s.v1, psi=s.psi, x=s.x, y=s.y,
+                         t_eval=times, **options)
+    info = {"unit_system": scenario.units}
+    if label:
+        info.update(provenance=scenario.label, scenario=scenario.dumps())
+    return run.with_info(info)
 
 
 def _run_segment(scenario: Scenario, control: Any, initial: State, times: np.ndarray,

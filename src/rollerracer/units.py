@@ -17,7 +17,8 @@ from __future__ import annotations
 from .errors import InvalidParameterError
 
 __all__ = [
-    "UNIT_SYSTEMS", "DIMENSIONS", "QUANTITIES", "unit", "quantity_unit", "check_unit_system",
+    "UNIT_SYSTEMS", "DIMENSIONS", "QUANTITIES", "CHAIN_COLUMNS", "unit", "quantity_unit",
+    "chain_column_unit", "check_unit_system",
     "label",
 ]
 
@@ -105,3 +106,43 @@ QUANTITIES: dict[str, str] = {
 def quantity_unit(name: str, system: str = "dimensionless") -> str:
     """The unit of the named input quantity (``"1"`` for a name not in :data:`QUANTITIES`)."""
     return unit(QUANTITIES.get(name, "1"), system)
+
+
+#: the dimension of each column of a chain's run (issue 19), by its name without the number
+#: of its joint, rotor or wheel pair (``phi2`` -> ``phi``, ``rotor_torque1`` -> ``rotor_torque``)
+CHAIN_COLUMNS: dict[str, str] = {
+    "t": "time", "x": "length", "y": "length", "psi": "angle",
+    "phi": "angle", "dphi": "angular_rate", "chi": "angle", "dchi": "angular_rate",
+    "v1": "speed", "v2": "speed", "omega": "angular_rate", "lambda": "force",
+    "torque": "torque", "rotor_torque": "torque", "kinetic_energy": "energy",
+    "potential_energy": "energy", "work": "energy", "dissipated": "energy",
+    "energy_residual": "energy",
+}  # fmt: skip
+
+
+def chain_column_unit(name: str, system: str = "SI") -> str:
+    """The unit of the column ``name`` of a chain's run in the unit ``system``.
+
+    Parameters
+    ----------
+    name
+        A column name of :class:`rollerracer.engines.chain.ChainRun` (``"phi2"``,
+        ``"lambda3"``, ``"v1"`` ...).
+    system
+        ``"SI"`` (default: a chain is physical) or ``"dimensionless"``.
+
+    Returns
+    -------
+    str
+        The unit, e.g. ``"rad"`` for ``"phi2"`` or ``"N"`` for ``"lambda3"``.
+
+    Raises
+    ------
+    InvalidParameterError
+        A name that is no column of a chain's run.
+    """
+    stem = name if name in CHAIN_COLUMNS else name.rstrip("0123456789")
+    if stem not in CHAIN_COLUMNS or (stem != name and not name[len(stem):].isdigit()):
+        raise InvalidParameterError(
+            f"no chain column {name!r}; columns: {', '.join(CHAIN_COLUMNS)} (numbered)")
+    return unit(CHAIN_COLUMNS[stem], system)

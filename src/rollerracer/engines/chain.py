@@ -22,8 +22,11 @@ SI units, as every chain is physical.
 
 from __future__ import annotations
 
+import json
+import os
 from collections.abc import Mapping
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
+from pathlib import Path
 from types import MappingProxyType
 from typing import Any
 
@@ -31,9 +34,13 @@ import numpy as np
 from scipy.integrate import BDF, DOP853, LSODA, RK23, RK45, Radau
 
 from .._validate import finite_float, integer_at_least
+from .._version import __version__
 from ..chain import Chain
-from ..errors import IntegrationError, InvalidParameterError, SingularControlError
+from ..errors import IntegrationError, InvalidParameterError, OutputError, SingularControlError
+from ..io import atomic_path, dumps_config
 from ..model.chain import ChainModel
+from ..trajectory import CSV_SIGNATURE
+from ..units import chain_column_unit
 from .driver import DEFAULT_MAX_STEPS, StepBudget, sample_dense
 from .ode import check_tolerances
 
@@ -50,11 +57,19 @@ MAX_CHAIN_SAMPLES = 2_000_000
 @dataclass(frozen=True, eq=False)
 class ChainRun:
     """The result of :func:`simulate_chain`: read-only columns (see the module), the chain
-    and the solver's statistics.  ``run["x"]`` is a column; :attr:`names` lists them."""
+    and the solver's statistics.  ``run["x"]`` is a column; :attr:`names` lists them.
+
+    ``info`` holds what :func:`rollerracer.simulate` records of a scenario's run
+    (``provenance``, ``unit_system``, ``scenario``: its TOML); :meth:`save` writes the columns
+    and ``energy_residual`` with their units and that metadata, the vehicle file whole
+    included, as a :class:`~rollerracer.trajectory.Trajectory` writes its own (the same
+    ``#`` header, so :func:`rollerracer.trajectory.csv_metadata` reads it).
+    """
 
     chain: Chain
     columns: Mapping[str, np.ndarray]
     stats: Mapping[str, Any] = field(default_factory=dict)
+    info: Mapping[str, Any] = field(default_factory=dict)
 
     def __getitem__(self, name: str) -> np.ndarray:
         try:
@@ -72,6 +87,84 @@ class ChainRun:
         """(T + V) - (T + V)(0) - (work - dissipated): zero along the exact motion."""
         energy = self["kinetic_energy"] + self["potential_energy"]
         return energy - energy[0] - (self["work"] - self["dissipated"])
+
+    @property
+    def t(self) -> np.ndarray:
+        """The output times."""
+        return self["t"]
+
+    def __len__(self) -> int:
+        return int(self["t"].size)
+
+    @property
+    def units(self) -> str:
+        """The unit system of the run ("SI" unless ``info`` says otherwise)."""
+        return str(self.info.get("unit_system", "SI"))
+
+    def column_units(self, name: str) -> str:
+        """The unit of the column ``name`` (``energy_residual`` included) in :attr:`units`."""
+        return chain_column_unit(name, self.units)
+
+    def with_info(self, info: Mapping[str, Any]) -> ChainRun:
+        """A copy with ``info`` added to its metadata (provenance, unit system, scenario)."""
+        return replace(self, info=MappingProxyType({**self.info, **info}))
+
+    def output_columns(self) -> dict[str, np.ndarray]:
+        """The columns a file holds: every column, then ``energy_residual``."""
+        return {**self.columns, "energy_residual": self.energy_residual}
+
+    def metadata(self) -> dict[str, Any]:
+        """Scalar metadata of a file: ``info``, the vehicle file (TOML text), the engine's
+        statistics (JSON), the version and the unit system."""
+        meta: dict[str, Any] = {"provenance": self.info.get("provenance", "custom")}
+        meta.update({k: v for k, v in self.info.items() if k != "provenance"})
+        meta.update(vehicle=dumps_config(self.chain.as_dict()),
+                    n_platforms=self.chain.n_platforms, engine="chain",
+                    stats=json.dumps({k: v if isinstance(v, str | int | float) else str(v)
+                                      for k, v in self.stats.items()}),
+                    rollerracer_version=__version__, unit_system=self.units)
+        return meta
+
+    def to_csv(self, path: str | os.PathLike[str]) -> Path:
+        """Write the columns as CSV, atomically: ``#`` metadata lines (as a trajectory's,
+        with ``units`` by column), a line of column names, the rows (``%.17g``)."""
+        cols = self.output_columns()
+        lines = [f"{CSV_SIGNATURE}: metadata as '# key: JSON value', then the column names"]
+        lines += [f"# {k}: {json.dumps(v)}" for k, v in self.metadata().items()]
+        lines.append(f"# units: {json.dumps({c: self.column_units(c) for c in cols})}")
+        with atomic_path(path) as tmp:
+            np.savetxt(tmp, np.column_stack(list(cols.values())), fmt="%.17g", delimiter=",",
+                       header="\n".join([*lines, ",".join(cols)]), comments="")
+        return Path(path)
+
+    def to_netcdf(self, path: str | os.PathLike[str]) -> Path:
+        """Write the columns (with ``units``) and :meth:`metadata` as NetCDF 3, atomically."""
+        import xarray as xr
+
+        cols = self.output_columns()
+        data = {name: ("t", np.asarray(v), {"units": self.column_units(name)})
+                for name, v in cols.items() if name != "t"}
+        coords = {"t": ("t", np.asarray(self.t), {"units": self.column_units("t")})}
+        dataset = xr.Dataset(data, coords=coords, attrs=self.metadata())
+        with atomic_path(path) as tmp:
+            dataset.to_netcdf(tmp, engine="scipy")
+        return Path(path)
+
+    def save(self, path: str | os.PathLike[str]) -> Path:
+        """Write to ``path`` by its suffix, ``.csv`` or ``.nc``.
+
+        Raises
+        ------
+        OutputError
+            Another suffix (quoted), or the path cannot be written.
+        """
+        suffix = Path(path).suffix.lower()
+        if suffix == ".csv":
+            return self.to_csv(path)
+        if suffix == ".nc":
+            return self.to_netcdf(path)
+        raise OutputError(f"cannot write {str(path)!r}: unknown file type "
+                          f"{suffix or '(none)'!r}; use .csv or .nc")
 
 
 def _times(t_end: float, samples: int | None, t_eval) -> np.ndarray:
