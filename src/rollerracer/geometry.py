@@ -19,7 +19,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike
 
-__all__ = ["RacerPoints", "points"]
+__all__ = ["RacerPoints", "points", "ChainPoints", "chain_points"]
 
 
 @dataclass(frozen=True, eq=False)
@@ -79,3 +79,62 @@ def points(
         A1=A1,
         A2=A2,
     )
+
+
+@dataclass(frozen=True, eq=False)
+class ChainPoints:
+    """Positions of a chain's points along a run (issue 19): arrays of shape (n, N, 2) by
+    platform (``origin``: its s = 0; ``wheel``: C_i; ``com``: A_i; ``left``, ``right``: the
+    wheel contacts C_i +- half_track n_i), ``joints`` of shape (n, N - 1, 2), ``heading`` of
+    shape (n, N) (theta_i)."""
+
+    origin: np.ndarray
+    wheel: np.ndarray
+    com: np.ndarray
+    left: np.ndarray
+    right: np.ndarray
+    joints: np.ndarray
+    heading: np.ndarray
+
+
+def chain_points(chain, x: ArrayLike, y: ArrayLike, psi: ArrayLike,
+                 phi: ArrayLike) -> ChainPoints:
+    """Where every part of ``chain`` is, from the coordinates of a run.
+
+    Parameters
+    ----------
+    chain
+        A :class:`~rollerracer.chain.Chain` of N platforms.
+    x, y, psi
+        The position of s = 0 of platform 1 and its heading theta_1, shape (n,).
+    phi
+        The joint angles phi_i = theta_(i+1) - theta_i, shape (n, N - 1).
+
+    Returns
+    -------
+    ChainPoints
+        Each platform's origin O_(i+1) = O_i + rear_i tau_i - front_(i+1) tau_(i+1) (the
+        joint's point seen from both platforms), its wheel pair, centre of mass and contacts.
+    """
+    x, y, psi = (np.atleast_1d(np.asarray(v, dtype=float)) for v in (x, y, psi))
+    n = chain.n_platforms
+    phi = np.asarray(phi, dtype=float).reshape(x.size, n - 1)
+    heading = psi[:, None] + np.concatenate([np.zeros((x.size, 1)), np.cumsum(phi, axis=1)],
+                                            axis=1)
+    tau = np.stack([np.cos(heading), np.sin(heading)], axis=-1)
+    normal = np.stack([-np.sin(heading), np.cos(heading)], axis=-1)
+    origin = np.empty((x.size, n, 2))
+    origin[:, 0] = np.stack([x, y], axis=-1)
+    joints = np.empty((x.size, n - 1, 2))
+    for i in range(n - 1):
+        joints[:, i] = origin[:, i] + chain.platforms[i].rear * tau[:, i]
+        origin[:, i + 1] = joints[:, i] - chain.platforms[i + 1].front * tau[:, i + 1]
+
+    def along(name: str) -> np.ndarray:
+        s = np.array([getattr(p, name) for p in chain.platforms])
+        return origin + s[None, :, None] * tau
+
+    wheel = along("wheel")
+    track = np.array([p.track for p in chain.platforms])[None, :, None]
+    return ChainPoints(origin, wheel, along("com"), wheel + track * normal,
+                       wheel - track * normal, joints, heading)

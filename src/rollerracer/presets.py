@@ -45,6 +45,7 @@ __all__ = [
     "preset_names",
     "paper_preset_names",
     "hinge_preset_names",
+    "chain_preset_names",
     "override_keys",
     "provenance",
 ]
@@ -168,6 +169,15 @@ def hinge_preset_names() -> tuple[str, ...]:
     return tuple(sorted(names, key=_natural_key))
 
 
+@functools.cache
+def chain_preset_names() -> tuple[str, ...]:
+    """Names of the presets whose vehicle is a chain of platforms (``presets/chains/*.toml``,
+    issue 19, see docs/chains.md); :func:`preset` loads them too."""
+    folder = _preset_dir().joinpath("chains")
+    names = [p.name[: -len(".toml")] for p in folder.iterdir() if p.name.endswith(".toml")]
+    return tuple(sorted(names, key=_natural_key))
+
+
 def _from_config(config: Mapping[str, Any], where: str) -> Preset:
     for key in ("name", "figure", "source", "description"):
         if key not in config:
@@ -190,10 +200,11 @@ def preset(name: str) -> Preset:
     Raises:
         ConfigError: unknown name; the message lists the available ones.
     """
-    known = (*preset_names(), *hinge_preset_names())
+    known = (*preset_names(), *hinge_preset_names(), *chain_preset_names())
     if name not in known:
         raise ConfigError(f"unknown preset {name!r}; available: {', '.join(known)}")
-    folder = _preset_dir() if name in preset_names() else _preset_dir().joinpath("hinge")
+    folder = _preset_dir() if name in preset_names() else \
+        _preset_dir().joinpath("hinge" if name in hinge_preset_names() else "chains")
     where = f"preset file {name}.toml"
     text = folder.joinpath(f"{name}.toml").read_text(encoding="utf-8")
     result = _from_config(loads_config(text, where), where)

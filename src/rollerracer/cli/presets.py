@@ -5,7 +5,7 @@ from __future__ import annotations
 import argparse
 import json
 
-from ..presets import hinge_preset_names, preset, preset_names
+from ..presets import chain_preset_names, hinge_preset_names, preset, preset_names
 
 HELP = "list the presets: one per figure panel of the paper, and those beyond it"
 
@@ -28,8 +28,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    """Print the table (or JSON) of presets: those of presets/, then the hinge presets."""
-    presets = [preset(name) for name in (*preset_names(), *hinge_preset_names())]
+    """Print the table (or JSON) of presets: those of presets/, the hinge presets, the chains."""
+    presets = [preset(name) for name in (*preset_names(), *hinge_preset_names(),
+                                         *chain_preset_names())]
     if args.json:
         print(json.dumps([p.as_config() for p in presets], indent=2, ensure_ascii=False))
         return 0
