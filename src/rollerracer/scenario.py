@@ -438,6 +438,41 @@ class Scenario:
                    provenance=Provenance(source=source))
 
     @classmethod
+    def load_vehicle(cls, path: str | os.PathLike[str], t_end: float | None = None) -> Scenario:
+        """The scenario of a vehicle file: a chain's tables alone (run from rest, see
+        :meth:`of_vehicle`) or a whole chain scenario (a chain preset's file: ``t_end``,
+        ``[initial]`` and the tables).
+
+        Parameters
+        ----------
+        path
+            The TOML file.
+        t_end
+            The horizon of a file of the tables alone (default: :meth:`of_vehicle`'s).
+
+        Returns
+        -------
+        Scenario
+            Its vehicle a :class:`~rollerracer.chain.Chain`.
+
+        Raises
+        ------
+        ConfigError
+            The file cannot be read, is not TOML, has unknown keys or no ``[[platform]]``.
+        InvalidParameterError
+            A value of the chain out of range (quoted, with its table).
+        """
+        path = Path(path)
+        config = load_config(path)
+        if set(config) <= set(CHAIN_ARRAYS):
+            return cls.of_vehicle(Chain.from_toml(path), t_end, source=path.name)
+        if "platform" not in config:
+            raise ConfigError(f"{path.name}: not a vehicle file: no [[platform]] table (a "
+                              "racer's scenario goes to --config)")
+        scenario = cls.from_config(config, path.name)
+        return scenario if t_end is None else scenario.replace(t_end=t_end)
+
+    @classmethod
     def loads(cls, text: str, where: str = "<string>") -> Scenario:
         """A scenario from TOML text."""
         return cls.from_config(loads_config(text, where), where)

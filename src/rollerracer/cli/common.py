@@ -6,13 +6,16 @@ import argparse
 import math
 from pathlib import Path
 
-from ..errors import InvalidParameterError, RollerRacerError
+from ..errors import ConfigError, InvalidParameterError, RollerRacerError
 from ..io import load_config, parse_set
-from ..presets import Preset, preset, preset_names, provenance
+from ..presets import Preset, chain_preset_names, preset, preset_names, provenance
+from ..scenario import Scenario
 
 __all__ = [
     "add_problem_options",
     "resolve_problem",
+    "vehicle_problem",
+    "is_chain",
     "with_floor",
     "positive_int",
     "positive_float",
@@ -40,12 +43,20 @@ def add_problem_options(parser: argparse.ArgumentParser) -> None:
     )
     group.add_argument(
         "--preset", metavar="NAME", default="fig3",
-        help=f"start from this preset (default: fig3); one of {', '.join(preset_names())}",
+        help=f"start from this preset (default: fig3); one of {', '.join(preset_names())}; "
+        f"chains: {', '.join(chain_preset_names())}",
     )  # fmt: skip
     group.add_argument(
         "--config", metavar="FILE.toml",
         help="TOML file with [params], [control], [initial] tables and t_end (the layout of "
         "the preset files); the keys it gives replace those of the preset",
+    )  # fmt: skip
+    group.add_argument(
+        "--vehicle", metavar="FILE.toml", type=Path, default=None,
+        help="a chain of platforms (issue 19, docs/chains.md): a vehicle file of [[platform]], "
+        "[[joint]] (and [[rotor]]) tables, run from rest at the origin for 10 periods of its "
+        "slowest control (or --t-end), or a chain scenario file (a chain preset's layout); "
+        "replaces --preset, and --set takes v1_0 psi_0 x_0 y_0 t_end",
     )  # fmt: skip
     group.add_argument(
         "--set", metavar="KEY=VALUE", action="append", default=[], dest="set_items",
@@ -69,7 +80,10 @@ def resolve_problem(args: argparse.Namespace) -> Preset:
         ConfigError: unknown preset, bad config file or unknown --set key.
         InvalidParameterError: an invalid value, e.g. --t-end <= 0 (quoted in the message).
     """
-    problem = preset(args.preset)
+    vehicle = getattr(args, "vehicle", None)
+    problem = preset(args.preset) if vehicle is None else vehicle_problem(vehicle)
+    if vehicle is not None and getattr(args, "config", None):
+        raise ConfigError("give --vehicle (a chain) or --config (a scenario), not both")
     if getattr(args, "config", None):
         problem = problem.with_config(load_config(args.config), Path(args.config).name)
     if getattr(args, "set_items", None):
@@ -80,6 +94,20 @@ def resolve_problem(args: argparse.Namespace) -> Preset:
             raise InvalidParameterError(f"--t-end must be a finite number > 0, got {t_end!r}")
         problem = problem.with_overrides({"t_end": t_end})
     return problem
+
+
+def vehicle_problem(path: Path) -> Preset:
+    """The problem of ``--vehicle FILE``: the chain of the file, from rest, as a preset-like
+    value (:meth:`rollerracer.Scenario.of_vehicle`); the file's errors are the chain's."""
+    scenario = Scenario.load_vehicle(path)
+    return Preset(name=scenario.name, figure="none (vehicle file)",
+                  source=f"vehicle file {path.name}", description="a chain of platforms",
+                  scenario=scenario)
+
+
+def is_chain(problem: Preset) -> bool:
+    """True when the problem's vehicle is a chain (a --vehicle file or a chain preset)."""
+    return problem.scenario.chain is not None
 
 
 def positive_int(minimum: int = 1):

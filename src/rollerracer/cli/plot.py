@@ -13,6 +13,8 @@ from ..io import check_writable
 from .common import (
     add_friction_options,
     add_problem_options,
+    friction_from_args,
+    is_chain,
     positive_int,
     resolve_problem,
     with_floor,
@@ -25,6 +27,8 @@ HELP = ("plot v1, omega, lambda1, lambda2, the hinge torque, power or energy (ag
 ALLOWED = ("v1", "v2", "omega", "lambda1", "lambda2", "phi", "psi", "torque", "power",
            "energy", "trajectory", "torque_speed")
 SUFFIXES = (".png", ".svg", ".pdf")
+#: the panels of a chain's plot: the paths of every platform, the joint angles
+CHAIN_ALLOWED = ("trajectory", "phi")
 ASPECTS = ("equal", "auto")
 #: default output samples per period of the control in the time window (a drawn path then
 #: moves less than a pixel between samples at full view of the fig5 run to t = 4000), and
@@ -37,13 +41,14 @@ CONTEXT_PER_PERIOD = 20
 EARLIER_COLOUR = "0.78"
 
 
-def _quantities(text: str) -> tuple[str, ...]:
+def _quantities(text: str, allowed: tuple[str, ...] = ALLOWED,
+                what: str = "") -> tuple[str, ...]:
     items = tuple(dict.fromkeys(q.strip() for q in text.split(",") if q.strip()))
-    bad = [q for q in items if q not in ALLOWED]
+    bad = [q for q in items if q not in allowed]
     if bad or not items:
         raise InvalidParameterError(
-            f"unknown quantity {', '.join(map(repr, bad)) or '(none)'}; "
-            f"allowed: {', '.join(ALLOWED)}"
+            f"unknown quantity {', '.join(map(repr, bad)) or '(none)'}{what}; "
+            f"allowed: {', '.join(allowed)}"
         )
     return items
 
@@ -133,8 +138,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     add_friction_options(floor)
     group = parser.add_argument_group("plot")
     group.add_argument(
-        "--quantity", metavar="Q[,Q]", default="v1",
-        help=f"comma-separated quantities, from: {', '.join(ALLOWED)} (default: v1)",
+        "--quantity", metavar="Q[,Q]", default=None,
+        help=f"comma-separated quantities, from: {', '.join(ALLOWED)} (default: v1); for a "
+        f"chain (--vehicle, a chain preset) from: {', '.join(CHAIN_ALLOWED)} (default: both)",
     )  # fmt: skip
     group.add_argument(
         "--samples", metavar="N", type=positive_int(2), default=None,
@@ -173,16 +179,64 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.set_defaults(func=run)
 
 
+def _run_chain(problem, args: argparse.Namespace) -> int:
+    """A chain's plot: the paths of its platforms and its joint angles (or one of them)."""
+    quantities = _quantities(args.quantity or ",".join(CHAIN_ALLOWED), CHAIN_ALLOWED,
+                             " for a chain")
+    refused = [name for name, given in (("--mu", friction_from_args(args) is not None),
+                                        ("--t-start", args.t_start is not None),
+                                        ("--xlim", args.xlim is not None),
+                                        ("--ylim", args.ylim is not None)) if given]
+    if refused:
+        raise InvalidParameterError(f"{', '.join(refused)}: not available for a chain's plot")
+    check_writable(args.out)
+    window = _window(problem, None, args.t_stop)
+    from matplotlib.figure import Figure
+
+    from ..io import atomic_path
+    from ..plotting import chain as chain_plots
+    from ..plotting.figures import STYLE
+    from ..presets import provenance
+    from ..simulation import simulate
+
+    period = problem.scenario.chain.period
+    samples = args.samples or int(np.clip(SAMPLES_PER_PERIOD * window[1] / period
+                                          if math.isfinite(period) else MIN_SAMPLES,
+                                          MIN_SAMPLES, MAX_SAMPLES))
+    run = simulate(problem.scenario.replace(t_end=window[1]), samples=samples)
+    heights = {"trajectory": 5.0, "phi": 2.8}
+    fig = Figure(figsize=(6.4, sum(heights[q] for q in quantities)), dpi=STYLE["dpi"],
+                 layout="constrained")
+    axes = fig.subplots(len(quantities), 1, squeeze=False,
+                        height_ratios=[heights[q] for q in quantities])[:, 0]
+    for ax, name in zip(axes, quantities, strict=True):
+        if name == "trajectory":
+            chain_plots.plot_platform_paths(run, ax, equal=args.aspect == "equal")
+        else:
+            chain_plots.plot_joint_angles(run, ax)
+    chain = problem.scenario.chain
+    fig.suptitle(f"{provenance(problem)}; t in [0, {window[1]:g}]\n{chain.n_platforms} "
+                 f"platforms, joints {', '.join(j.kind for j in chain.joints)}, "
+                 f"{len(chain.rotors)} rotor(s)", fontsize=STYLE["title_size"])
+    with atomic_path(args.out) as tmp:
+        fig.savefig(tmp, format=args.out.suffix.lower().lstrip("."))
+    print(f"wrote {', '.join(quantities)} of {problem.name} to {args.out}")
+    return 0
+
+
 def run(args: argparse.Namespace) -> int:
     """Check the request, simulate, draw one panel per quantity and save."""
-    quantities = _quantities(args.quantity)
     if args.out.suffix.lower() not in SUFFIXES:
         raise OutputError(
             f"cannot write {str(args.out)!r}: unknown image type {args.out.suffix or '(none)'!r}; "
             f"use {', '.join(SUFFIXES)}"
         )
+    problem = resolve_problem(args)
+    if is_chain(problem):
+        return _run_chain(problem, args)
+    quantities = _quantities(args.quantity or "v1")
     check_writable(args.out)
-    problem = with_floor(resolve_problem(args), args)
+    problem = with_floor(problem, args)
     window = _window(problem, args.t_start, args.t_stop)
 
     import textwrap

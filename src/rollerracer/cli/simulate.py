@@ -9,7 +9,7 @@ from pathlib import Path
 from ..engines import engine_names
 from ..engines.ode import DEFAULT_MAX_STEPS, METHODS
 from ..engines.periodic import DEFAULT_MAX_PERIODS, DEFAULT_MAX_WORK
-from ..errors import OutputError
+from ..errors import InvalidParameterError, OutputError
 from ..io import check_writable
 from ..presets import provenance
 from .common import (
@@ -18,6 +18,8 @@ from .common import (
     add_problem_options,
     budget_options,
     format_number,
+    friction_from_args,
+    is_chain,
     positive_float,
     positive_int,
     resolve_problem,
@@ -91,9 +93,65 @@ def _unit(text: str) -> str:
     return "" if text == "1" else f" {text}"
 
 
+def _check_out(args: argparse.Namespace) -> None:
+    if args.out is not None:
+        if args.out.suffix.lower() not in SUFFIXES:
+            suffix = args.out.suffix or "(none)"
+            raise OutputError(
+                f"cannot write {str(args.out)!r}: unknown file type {suffix!r}; use .csv or .nc"
+            )
+        check_writable(args.out)  # fail before a long integration, not after
+
+
+def _run_chain(problem, args: argparse.Namespace) -> int:
+    """A chain's run (--vehicle or a chain preset): the chain engine, written or summarised."""
+    if friction_from_args(args) is not None:
+        raise InvalidParameterError("--mu: a chain runs on ideal knife edges (no floor yet)")
+    if args.engine not in ("auto", "chain"):
+        raise InvalidParameterError(
+            f"--engine {args.engine}: a chain runs on its own engine; leave --engine out")
+    budgets = budget_options(args)
+    wrong = [f"--{k.replace('_', '-')}" for k in budgets if k != "max_steps"]
+    if wrong:
+        raise InvalidParameterError(f"{', '.join(wrong)}: a chain's run has --max-steps only")
+    _check_out(args)
+    from ..simulation import simulate
+
+    options = {name: value for name, value in (("rtol", args.rtol), ("atol", args.atol),
+                                               ("method", args.method)) if value is not None}
+    run = simulate(problem.scenario, samples=args.samples, **options, **budgets)
+    if args.out is not None:
+        run.save(args.out)
+        print(f"wrote {len(run)} rows x {len(run.names) + 1} columns to {args.out}")
+        return 0
+    fmt = format_number
+    chain = problem.scenario.chain
+    freedom = chain.freedom
+    print(f"preset:  {problem.name} ({problem.figure}); problem: {provenance(problem)}; "
+          f"units: {run.units}")
+    print(f"chain:   {chain.n_platforms} platforms, joints "
+          + ", ".join(j.kind for j in chain.joints)
+          + f", {len(chain.rotors)} rotor(s); free velocities: {freedom.free_velocities}"
+          + (" (kinematic)" if freedom.kinematic else ""))
+    print("initial: " + " ".join(f"{k}={fmt(v)}" for k, v in problem.initial.items()))
+    stats = run.stats
+    print(f"t_end:   {fmt(problem.t_end)}  samples={len(run)}  engine=chain  "
+          f"method={stats['method']}  rtol={stats['rtol']:g}  atol={stats['atol']:g}  "
+          f"nfev={stats['nfev']}")
+    print("final:   " + "  ".join(f"{name}={fmt(run[name][-1])}" + _unit(run.column_units(name))
+                                  for name in ("v1", "psi", "x", "y")))
+    residual = float(abs(run.energy_residual).max())
+    print(f"energy:  work={fmt(run['work'][-1])} J  dissipated={fmt(run['dissipated'][-1])} J  "
+          f"max |energy_residual|={residual:.3g} J")
+    return 0
+
+
 def run(args: argparse.Namespace) -> int:
     """Resolve the problem, check the output path, integrate, write or summarise."""
-    problem = with_floor(resolve_problem(args), args)
+    problem = resolve_problem(args)
+    if is_chain(problem):
+        return _run_chain(problem, args)
+    problem = with_floor(problem, args)
     if args.out is not None:
         if args.out.suffix.lower() not in SUFFIXES:
             suffix = args.out.suffix or "(none)"
