@@ -31,9 +31,9 @@ from pathlib import Path
 from typing import IO, Any
 
 from ._validate import check_keys
+from .chain import CHAIN_KEYS
 from .controls import check_control_table
 from .errors import ConfigError, OutputError
-from .chain import CHAIN_KEYS
 from .params import PhysicalParams, ReducedParams
 from .state import INITIAL_KEYS
 
