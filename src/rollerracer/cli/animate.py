@@ -7,6 +7,7 @@ from pathlib import Path
 
 from .common import (
     add_problem_options,
+    is_chain,
     positive_float,
     positive_int,
     require_extra,
@@ -67,6 +68,18 @@ def run(args: argparse.Namespace) -> int:
     # unknown type, unwritable folder, missing ffmpeg, a budget: fail before the run
     check_request(args.out, args.fps, args.duration, args.size)
     frames = max(2, round(args.fps * args.duration))
+    if is_chain(problem):
+        from ..plotting.animate import animate_chain
+
+        run = simulate(problem.scenario, samples=max(2001, SAMPLES_PER_FRAME * frames))
+        chain = problem.scenario.chain
+        result = animate_chain(run, args.out, fps=args.fps, duration=args.duration,
+                               progress=not args.quiet, size_px=args.size,
+                               title=f"{provenance(problem)}, t in [0, {problem.t_end:g}]: "
+                                     f"{chain.n_platforms} platforms, joints "
+                                     f"{', '.join(j.kind for j in chain.joints)}")
+        print(f"wrote {result.frames} frames ({result.fps} fps) to {result.path}")
+        return 0
     traj = simulate(problem.params, problem.control, problem.t_end, **problem.initial,
                     samples=max(2001, SAMPLES_PER_FRAME * frames))  # fmt: skip
     result = animate(traj, args.out, fps=args.fps, duration=args.duration,

@@ -38,6 +38,7 @@ from ..progress import Progress
 from .figures import STYLE
 
 if TYPE_CHECKING:
+    from ..engines.chain import ChainRun
     from ..trajectory import Trajectory
 
 __all__ = [
@@ -51,6 +52,7 @@ __all__ = [
     "frame_count",
     "check_request",
     "animate",
+    "animate_chain",
     "shared_palette",
     "to_palette",
 ]
@@ -269,6 +271,136 @@ def animate(
         wheels1.set_data([pts.R11[i, 0], pts.R12[i, 0]], [pts.R11[i, 1], pts.R12[i, 1]])
         wheels2.set_data([pts.R21[i, 0], pts.R22[i, 0]], [pts.R21[i, 1], pts.R22[i, 1]])
         hinge.set_data([P[0]], [P[1]])
+        label.set_text(f"t  = {times[i]:8.2f}\nv1 = {v1[i]:8.3f}")
+        x0, x1, y0, y1 = limits[i]
+        ax.set_xlim(x0, x1)
+        ax.set_ylim(y0, y1)
+        canvas.draw()
+        return np.asarray(canvas.buffer_rgba())[..., :3].copy()
+
+    bar = Progress(f"animating {out.name}", len(times), enabled=progress, unit="frame",
+                   leave=False)  # fmt: skip
+    try:
+        with atomic_path(out) as tmp:
+            if suffix == ".gif":
+                _write_gif(tmp, draw, len(times), fps, bar)
+            else:
+                _write_mp4(tmp, draw, len(times), fps, bar, size_px)
+    finally:
+        bar.close()
+    return AnimationResult(path=out, frames=len(times), fps=int(fps), times=times)
+
+
+def animate_chain(
+    run: ChainRun,
+    out: str | Path,
+    *,
+    fps: int = DEFAULT_FPS,
+    duration: float = DEFAULT_DURATION,
+    progress: bool = True,
+    size_px: int = 480,
+    title: str | None = None,
+) -> AnimationResult:
+    """Write a top-down animation of a chain's run (issue 19) to ``out``, in the style of
+    :func:`animate`: every platform as a bar in its colour, the wheel pairs across, the
+    joints as red dots, each rotor as a spoke turning with its angle chi, the trail of the
+    point s = 0 of platform 1, the time and v1.
+
+    Parameters
+    ----------
+    run
+        A :class:`~rollerracer.engines.chain.ChainRun`; frames are interpolated from its
+        samples.
+    out
+        Destination, ``.gif`` or ``.mp4``.
+    fps, duration, progress, size_px, title
+        As for :func:`animate`.
+
+    Returns
+    -------
+    AnimationResult
+        The file, its frames and fps.
+
+    Raises
+    ------
+    OutputError
+        Unknown suffix or the file cannot be written.
+    VideoBackendError
+        MP4 asked for without imageio-ffmpeg installed.
+    InvalidParameterError
+        Bad fps, duration or size_px, or more than a budget.
+    """
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+
+    from .chain import PLATFORM_COLOURS, run_points
+
+    out = Path(out)
+    suffix = check_request(out, fps, duration, size_px)
+    times = frame_times(run, fps, duration)
+    chain = run.chain
+    pts = run_points(run, times)
+    v1 = np.interp(times, run.t, run["v1"])
+    chi = [np.interp(times, run.t, run[f"chi{r}"]) for r in range(1, len(chain.rotors) + 1)]
+    extent = [(min(v for v in (p.front, p.rear, p.wheel, p.com) if v is not None),
+               max(v for v in (p.front, p.rear, p.wheel, p.com) if v is not None))
+              for p in chain.platforms]
+    length = max(sum(hi - lo for lo, hi in extent), 1e-3)
+    tracks = [p.track if p.track > 0 else 0.15 * max(hi - lo, length / 4)
+              for p, (lo, hi) in zip(chain.platforms, extent, strict=True)]
+    t_all = np.asarray(run.t)
+    stride = max(1, len(t_all) // MAX_TRAIL_POINTS)
+    trail_t, trail_x, trail_y = t_all[::stride], run["x"][::stride], run["y"][::stride]
+
+    fig = Figure(figsize=(FRAME_INCHES, FRAME_INCHES), dpi=size_px / FRAME_INCHES)
+    canvas = FigureCanvasAgg(fig)
+    ax = fig.add_axes((0.13, 0.1, 0.83, 0.76) if title else (0.13, 0.1, 0.83, 0.86))
+    ax.set_aspect("equal", adjustable="box")
+    ax.set_xlabel("x", fontsize=10)
+    ax.set_ylabel("y", fontsize=10)
+    ax.tick_params(labelsize=9)
+    ax.grid(True, **STYLE["grid"])
+    if title:
+        fig.suptitle(textwrap.fill(title, 56), fontsize=9, y=0.985, va="top")
+    (trail,) = ax.plot([], [], color="0.55", linewidth=0.8)
+    bodies, wheels = [], []
+    for i in range(chain.n_platforms):
+        (body,) = ax.plot([], [], color=PLATFORM_COLOURS[i % len(PLATFORM_COLOURS)],
+                          linewidth=3.5, solid_capstyle="round", label=f"platform {i + 1}")
+        (pair,) = ax.plot([], [], color="black", linewidth=6, solid_capstyle="butt")
+        bodies.append(body)
+        wheels.append(pair)
+    spokes = [ax.plot([], [], color="tab:red", linewidth=1.5)[0] for _ in chain.rotors]
+    ax.legend(loc="upper right", fontsize=8, framealpha=0.85)
+    (joints,) = ax.plot([], [], "o", color="tab:red", markersize=6, zorder=5)
+    box = {"facecolor": "white", "alpha": 0.85, "lw": 0}
+    label = ax.text(0.02, 0.97, "", transform=ax.transAxes, va="top", fontsize=10,
+                    family="monospace", bbox=box)  # fmt: skip
+    every = run_points(run)
+    view = _View(every.origin[..., 0].ravel(), every.origin[..., 1].ravel(), length)
+    limits = [view.update(pts.origin[i, 0]) for i in range(len(times))]
+
+    def draw(i: int) -> np.ndarray:
+        upto = np.searchsorted(trail_t, times[i], side="right")
+        origin = pts.origin[i, 0]
+        trail.set_data(np.r_[trail_x[:upto], origin[0]], np.r_[trail_y[:upto], origin[1]])
+        for k, (lo, hi) in enumerate(extent):
+            th = pts.heading[i, k]
+            tau = np.array([np.cos(th), np.sin(th)])
+            normal = np.array([-tau[1], tau[0]])
+            a, b = pts.origin[i, k] + lo * tau, pts.origin[i, k] + hi * tau
+            bodies[k].set_data([a[0], b[0]], [a[1], b[1]])
+            left, right = pts.wheel[i, k] + tracks[k] * normal, \
+                pts.wheel[i, k] - tracks[k] * normal
+            wheels[k].set_data([left[0], right[0]], [left[1], right[1]])
+        for r, rotor in enumerate(chain.rotors):
+            k = rotor.platform - 1
+            angle = pts.heading[i, k] + chi[r][i]
+            centre = pts.com[i, k]
+            tip = centre + 0.8 * tracks[k] * np.array([np.cos(angle), np.sin(angle)])
+            spokes[r].set_data([2 * centre[0] - tip[0], tip[0]], [2 * centre[1] - tip[1],
+                                                                   tip[1]])
+        joints.set_data(pts.joints[i, :, 0], pts.joints[i, :, 1])
         label.set_text(f"t  = {times[i]:8.2f}\nv1 = {v1[i]:8.3f}")
         x0, x1, y0, y1 = limits[i]
         ax.set_xlim(x0, x1)
