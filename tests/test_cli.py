@@ -131,7 +131,8 @@ def test_presets_table(capsys):
     assert code == 0
     lines = out.splitlines()
     assert lines[0].split()[:3] == ["name", "figure", "t_end"]
-    names = [*rollerracer.preset_names(), *rollerracer.presets.hinge_preset_names()]
+    names = [*rollerracer.preset_names(), *rollerracer.presets.hinge_preset_names(),
+             *rollerracer.presets.chain_preset_names()]
     assert [line.split()[0] for line in lines[1:]] == names
     assert any(line.split()[0] == "fig6" and " 4000 " in line for line in lines)
 
@@ -153,7 +154,8 @@ def test_presets_json(capsys):
     code, out, _ = run(capsys, "presets", "--json")
     assert code == 0
     data = json.loads(out)
-    names = [*rollerracer.preset_names(), *rollerracer.presets.hinge_preset_names()]
+    names = [*rollerracer.preset_names(), *rollerracer.presets.hinge_preset_names(),
+             *rollerracer.presets.chain_preset_names()]
     assert [d["name"] for d in data] == names
     servo = data[names.index("servo_fig3")]
     assert servo["control"]["kind"] == "servo" and servo["control"]["kp"] == 400.0
