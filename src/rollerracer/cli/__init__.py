@@ -43,6 +43,7 @@ COMMANDS: tuple[str, ...] = (
     "map",
     "optimize",
     "export",
+    "geometry",
 )
 
 PROG = "rollerracer"

@@ -19,7 +19,8 @@ if TYPE_CHECKING:
 
     from ..engines.chain import ChainRun
 
-__all__ = ["run_points", "plot_platform_paths", "plot_joint_angles", "PLATFORM_COLOURS"]
+__all__ = ["run_points", "plot_platform_paths", "plot_joint_angles", "plot_shape_field",
+           "PLATFORM_COLOURS"]
 
 #: the colour of platform i (cycled), as the racer's animation draws platforms 1 and 2
 PLATFORM_COLOURS = ("tab:blue", "tab:orange", "tab:green", "tab:purple", "tab:brown",
@@ -125,4 +126,54 @@ def plot_joint_angles(run: ChainRun, ax: Axes) -> Axes:
     if run.chain.joints:
         ax.legend(fontsize=7, loc="best")
     ax.grid(True, alpha=0.3)
+    return ax
+
+
+def plot_shape_field(ax: Axes, phi_a: np.ndarray, phi_b: np.ndarray, values: np.ndarray, *,
+                     gait: tuple[np.ndarray, np.ndarray] | None = None,
+                     title: str = "", names: tuple[str, str] = ("phi1", "phi2")) -> Axes:
+    """A function over the shape plane as a colour map with contours (a height function),
+    the gait drawn on it.
+
+    Parameters
+    ----------
+    ax
+        The axes to draw on.
+    phi_a, phi_b
+        The grid of the two prescribed joints' angles (2-D, ``indexing="ij"``).
+    values
+        The function on the grid (NaN where undefined: a singular shape).
+    gait
+        The gait's closed curve (phi_a(t), phi_b(t)), or None.
+    title
+        The panel's title.
+    names
+        The axis names.
+
+    Returns
+    -------
+    Axes
+        ``ax``.
+    """
+    near = np.isfinite(values)
+    if gait is not None:  # the colour scale of the region around the gait, not of a pole
+        box = [(g.min(), g.max()) for g in gait]
+        inside = near & (phi_a >= box[0][0]) & (phi_a <= box[0][1]) & \
+            (phi_b >= box[1][0]) & (phi_b <= box[1][1])
+        near = inside if inside.any() else near
+    finite = values[near]
+    bound = 1.5 * float(np.max(np.abs(finite))) if finite.size else 1.0
+    bound = bound if bound > 1e-12 else 1.0  # a function that vanishes (to rounding): flat
+    mesh = ax.pcolormesh(phi_a, phi_b, np.clip(values, -bound, bound), cmap="RdBu_r",
+                         vmin=-bound, vmax=bound, shading="auto")
+    ax.contour(phi_a, phi_b, np.clip(values, -bound, bound), levels=9, colors="0.3",
+               linewidths=0.4)
+    ax.figure.colorbar(mesh, ax=ax, shrink=0.85)
+    if gait is not None:
+        ax.plot(np.r_[gait[0], gait[0][:1]], np.r_[gait[1], gait[1][:1]], color="black",
+                linewidth=1.2)
+    ax.set_xlabel(f"{names[0]} [rad]")
+    ax.set_ylabel(f"{names[1]} [rad]")
+    ax.set_aspect("equal")
+    ax.set_title(title, fontsize=8)
     return ax
