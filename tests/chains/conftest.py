@@ -2,7 +2,15 @@
 
 from __future__ import annotations
 
+import sys
+from pathlib import Path
+
 import pytest
+
+# the shared CLI helpers (tests/cli_helpers.py) for test_chain_cli.py and
+# test_chain_geometry.py: this folder has no __init__.py, and it is collected before the
+# folders whose __init__.py puts tests/ on sys.path
+sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
 
 @pytest.fixture(autouse=True, scope="session")

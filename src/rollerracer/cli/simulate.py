@@ -40,7 +40,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         "(2.7) of the planar motion from t = 0 to t_end, and write the columns t, phi, dphi, "
         "v1, v2, omega, psi, x, y, lambda1, lambda2 at evenly spaced times.",
         epilog="Example: rollerracer simulate --preset fig3 --t-end 100 --out t.csv; "
-        "with skidding: rollerracer simulate --preset toy --mu 0.3 --out skid.csv",
+        "with skidding: rollerracer simulate --preset toy --mu 0.3 --out skid.csv; a chain "
+        "of platforms (docs/chains.md): rollerracer simulate --vehicle chain.toml --out c.csv "
+        "or --preset trailer3",
     )
     add_problem_options(parser)
     skid = parser.add_argument_group(

@@ -35,6 +35,7 @@ from ..errors import InvalidParameterError, OutputError, RollerRacerError
 from ..geometry import points
 from ..io import atomic_path, check_writable
 from ..progress import Progress
+from .chain import PLATFORM_COLOURS, run_points
 from .figures import STYLE
 
 if TYPE_CHECKING:
@@ -332,8 +333,6 @@ def animate_chain(
     """
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.figure import Figure
-
-    from .chain import PLATFORM_COLOURS, run_points
 
     out = Path(out)
     suffix = check_request(out, fps, duration, size_px)
