@@ -30,6 +30,7 @@ from numpy.typing import ArrayLike
 from ._validate import finite_float, integer_at_least
 from .controls import Feedback, PeriodicControl, shift_control
 from .engines import Engine, Problem, choose_engine, make_engine
+from .engines.chain import ChainRun, simulate_chain
 from .engines.sensitivity import check_names
 from .errors import ConfigError, IntegrationError, InvalidParameterError
 from .feedback_run import run_feedback
@@ -123,7 +124,7 @@ def simulate(
     dphi_0: float | None = None,
     sensitivities: Sequence[str] | None = None,
     **engine_options: Any,
-) -> Trajectory:
+) -> Trajectory | ChainRun:
     """Integrate the Roller Racer over the horizon of ``scenario``.
 
     Parameters
@@ -148,6 +149,14 @@ def simulate(
         Parameter names (``["k1", "alpha", "v1_0"]``): the run also carries the exact
         derivatives of v1, psi, x, y, omega, v2 with respect to them,
         ``traj.sensitivity("x", "k1")`` (the ``ode`` engine; docs/sensitivity.md).
+
+    Returns
+    -------
+    Trajectory or ChainRun
+        The racer's :class:`~rollerracer.trajectory.Trajectory`; for a scenario whose vehicle
+        is a :class:`~rollerracer.chain.Chain`, the
+        :class:`~rollerracer.engines.chain.ChainRun` of the ``chain`` engine (options
+        ``method``, ``rtol``, ``atol``, ``max_steps``), labelled as a trajectory is.
     """
     legacy = {"v1_0": v1_0, "psi_0": psi_0, "x_0": x_0, "y_0": y_0, "phi_0": phi_0,
               "dphi_0": dphi_0}  # fmt: skip
@@ -189,9 +198,15 @@ def scenario_from_arguments(params: Any, control: Any, t_end: Any, state: State 
 def run_scenario(scenario: Scenario, *, engine: str | Engine = "auto",
                  samples: int | None = None, t_eval: ArrayLike | None = None,
                  label: bool = True, sensitivities: Sequence[str] | None = None,
-                 **engine_options: Any) -> Trajectory:
+                 **engine_options: Any) -> Trajectory | ChainRun:
     """The run of ``scenario`` (what :func:`simulate` does once it has a scenario)."""
     times = sample_times(scenario.t_end, samples, t_eval, scenario.t0)
+    if scenario.chain is not None:
+        if sensitivities:
+            raise InvalidParameterError(
+                "sensitivities are computed for the racer's prescribed-angle runs, not for a "
+                "chain")
+        return _run_chain(scenario, times, engine, engine_options, label)
     if sensitivities:
         engine, engine_options = _with_sensitivities(scenario, engine, engine_options,
                                                      sensitivities)  # fmt: skip
@@ -226,6 +241,29 @@ def _with_sensitivities(scenario: Scenario, engine: str | Engine, options: dict[
     if isinstance(engine, Engine):
         return dataclasses.replace(engine, sensitivities=names), options
     return "ode", {**options, "sensitivities": names}
+#: the options of a chain's run (:func:`rollerracer.engines.chain.simulate_chain`)
+CHAIN_OPTIONS: tuple[str, ...] = ("method", "rtol", "atol", "max_steps")
+
+
+def _run_chain(scenario: Scenario, times: np.ndarray, engine: str | Engine,
+               options: dict[str, Any], label: bool) -> ChainRun:
+    """The run of a chain scenario: :func:`~rollerracer.engines.chain.simulate_chain` from
+    the scenario's state, labelled with its provenance, units and TOML."""
+    if engine not in ("auto", "chain"):
+        raise InvalidParameterError(
+            f"a chain runs on the 'chain' engine (or 'auto'), got engine={engine!r}")
+    unknown = sorted(set(options) - set(CHAIN_OPTIONS))
+    if unknown:
+        raise InvalidParameterError(
+            f"the chain engine has the options {', '.join(CHAIN_OPTIONS)}; got also "
+            f"{', '.join(unknown)}")
+    s = scenario.state
+    run = simulate_chain(scenario.chain, scenario.t_end, v1=s.v1, psi=s.psi, x=s.x, y=s.y,
+                         t_eval=times, **options)
+    info = {"unit_system": scenario.units}
+    if label:
+        info.update(provenance=scenario.label, scenario=scenario.dumps())
+    return run.with_info(info)
 
 
 def _run_segment(scenario: Scenario, control: Any, initial: State, times: np.ndarray,
