@@ -35,7 +35,7 @@ EXPECTED = {
 
 
 def test_preset_names_in_natural_order():
-    assert rr.preset_names() == (*EXPECTED, "toy")
+    assert rr.preset_names() == (*EXPECTED, "toy", "toy_rolling")
     assert rr.presets.paper_preset_names() == tuple(EXPECTED)
 
 

@@ -31,6 +31,7 @@ In TOML::
 
 from __future__ import annotations
 
+import functools
 import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
@@ -196,11 +197,14 @@ class Schedule(AngleControl):
         return out
 
     # -- timing ----------------------------------------------------------------------------
-    @property
+    @functools.cached_property
     def starts(self) -> np.ndarray:
-        """The start time of each segment (the first at 0)."""
+        """The start time of each segment (the first at 0; read-only, computed once: the
+        engines evaluate the schedule at every step)."""
         lengths = [s.length for s in self.segments]
-        return np.concatenate([[0.0], np.cumsum(lengths[:-1])])
+        out = np.concatenate([[0.0], np.cumsum(lengths[:-1])])
+        out.setflags(write=False)
+        return out
 
     @property
     def duration(self) -> float:
@@ -227,10 +231,9 @@ class Schedule(AngleControl):
         index = np.clip(np.searchsorted(starts, flat, side="right") - 1, 0, len(starts) - 1)
         out = np.empty_like(flat)
         derivative = ("phi", "dphi", "ddphi")
-        for k, segment in enumerate(self.segments):
+        for k in np.unique(index).tolist():  # only the segments running at some t
+            segment = self.segments[k]
             mask = index == k
-            if not np.any(mask):
-                continue
             local = flat[mask] - starts[k]
             value = getattr(segment.control, derivative[order])(local)
             if k > 0:
