@@ -25,7 +25,7 @@ LAYERS: tuple[tuple[str, ...], ...] = (
     ("trajectory",),
     ("engines",),
     ("simulation", "feedback_run"),
-    ("analysis", "export"),
+    ("analysis", "export", "planning"),
     ("plotting", "studies"),
     ("paper",),
     ("explorer",),

@@ -14,6 +14,7 @@ __all__ = [
     "SingularControlError",
     "ConfigError",
     "OutputError",
+    "PlanError",
     "IntegrationError",
     "BudgetError",
 ]
@@ -44,6 +45,11 @@ class ConfigError(RollerRacerError, ValueError):
 
 class OutputError(RollerRacerError, OSError):
     """A result cannot be written (missing folder, no permission, unknown file type)."""
+
+
+class PlanError(RollerRacerError, ValueError):
+    """A manoeuvre cannot be planned (unreachable, infeasible within the limits, or a request
+    the planner does not support); the message says what would make it feasible."""
 
 
 class IntegrationError(RollerRacerError, RuntimeError):

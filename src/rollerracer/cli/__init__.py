@@ -42,6 +42,7 @@ COMMANDS: tuple[str, ...] = (
     "sweep",
     "map",
     "optimize",
+    "plan",
     "export",
 )
 
