@@ -33,7 +33,7 @@ from ..controls import Harmonic, Hold, Schedule, Segment
 from ..errors import InvalidParameterError, PlanError, RollerRacerError
 from ..model.model import Model
 from ..scenario import Scenario
-from ..simulation import simulate
+from ..simulation import MAX_SAMPLES, simulate
 from ..state import State
 from ..trajectory import Trajectory
 from .primitives import coast, coast_decay, gait_primitive
@@ -146,8 +146,6 @@ class Plan:
         rate = positive("rate", rate)
         t_end = float(self.scenario.t_end)
         count = int(math.floor(t_end * rate + 1e-9)) + 1
-        from ..simulation import MAX_SAMPLES
-
         if count > MAX_SAMPLES:
             raise InvalidParameterError(f"rate = {rate!r} gives {count} samples over the plan's "
                                         f"{t_end:.6g}; at most {MAX_SAMPLES}")
