@@ -82,6 +82,20 @@ def test_tighter_limits_are_kept(rolling):
     _check_limits(result, limits)
 
 
+@pytest.mark.slow
+def test_a_torque_limit_is_kept_or_refused_with_the_torque_that_would_do(rolling):
+    """toy_rolling's gait needs about 1.8 N m at the hinge for this target; the planner lowers
+    the amplitude for a 1.2 N m servo, and refuses 0.2 N m naming a limit it could meet."""
+    target = Target(1.5, -0.9)
+    result = plan(rolling, target, rest=True, limits=Limits(max_torque=1.2))
+    assert np.max(np.abs(result.run["torque"])) <= 1.2
+    assert _end_error(result, target) <= 0.1
+    with pytest.raises(PlanError, match="--max-torque of") as info:
+        plan(rolling, target, rest=True, limits=Limits(max_torque=0.2))
+    needed = float(str(info.value).split("--max-torque of ")[1].split()[0])
+    assert 0.2 < needed <= 1.2
+
+
 def test_rest_without_friction_is_refused():
     with pytest.raises(PlanError, match="friction"):
         plan(rr.preset("toy").scenario, Target(1.0, 0.0), rest=True)

@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 import rollerracer as rr
-from rollerracer.controls import Harmonic, Hold
+from rollerracer.controls import Hold
 from rollerracer.model.model import Model
 from rollerracer.planning.primitives import coast, coast_decay, gait_primitive
 

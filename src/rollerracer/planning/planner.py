@@ -468,6 +468,7 @@ def plan(scenario: Scenario, target: Target, *, rest: bool = False,
     planner = _Planner(scenario, target, rest, limits, report)
     best: Plan | None = None
     best_broken: list[str] = []
+    gentlest = {"torque": math.inf, "dphi": math.inf}  # the least any replay needed
     alpha = planner.alpha_max
     for _attempt in range(3):
         layouts = planner.search(alpha)
@@ -483,6 +484,9 @@ def plan(scenario: Scenario, target: Target, *, rest: bool = False,
                    + f"{result.end_speed:.3g} body lengths/s at the end")
             if not broken:
                 return result
+            gentlest["dphi"] = min(gentlest["dphi"], result.max_dphi)
+            if not math.isnan(result.max_torque):
+                gentlest["torque"] = min(gentlest["torque"], result.max_torque)
             if best is None or len(broken) < len(best_broken) or \
                     result.position_error < best.position_error:
                 best, best_broken = result, broken
@@ -499,9 +503,11 @@ def plan(scenario: Scenario, target: Target, *, rest: bool = False,
             "it feasible")
     hints = []
     if any("torque" in b for b in best_broken):
-        hints.append(f"a --max-torque of at least {best.max_torque:.3g}")
+        hints.append(f"a --max-torque of {gentlest['torque']:.3g} (what the gentlest plan "
+                     "tried needs)")
     if any("phi'" in b for b in best_broken):
-        hints.append(f"a --dphi-max of at least {best.max_dphi:.3g}")
+        hints.append(f"a --dphi-max of {gentlest['dphi']:.3g} (what the gentlest plan tried "
+                     "needs)")
     if not hints:
         hints.append("a target farther from the start or a larger --phi-max")
     raise PlanError(f"no feasible plan: the best replay {', '.join(best_broken)}; "
