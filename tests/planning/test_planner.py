@@ -108,6 +108,8 @@ def test_a_floor_and_a_torque_hinge_are_refused(rolling):
         control=rr.controls.HarmonicTorque(amplitude=1.0, Omega=6.0))
     with pytest.raises(PlanError, match="prescribed"):
         plan(servo, Target(1.0, 0.0))
+    with pytest.raises(PlanError, match="physical"):
+        plan(rr.preset("fig3").scenario, Target(1.0, 0.0), limits=Limits(max_torque=1.0))
 
 
 def test_cli_plan_writes_a_config_that_simulate_replays(tmp_path, capsys):

@@ -462,6 +462,9 @@ def plan(scenario: Scenario, target: Target, *, rest: bool = False,
         raise PlanError("--rest needs friction to stop the racer, and this racer has none "
                         "(k1 = k2 = 0): use viscous friction (kappa1, kappa2 > 0, e.g. "
                         "--preset toy_rolling)")
+    if limits.max_torque is not None and scenario.physical is None:
+        raise PlanError("--max-torque needs a physical racer (a [physical] table, e.g. "
+                        "--preset toy_rolling): the reduced equations have no torque scale")
     if scenario.state.phi is not None or scenario.state.dphi is not None:
         scenario = scenario.replace(state=State(scenario.state.v1, scenario.state.psi,
                                                 scenario.state.x, scenario.state.y))
