@@ -34,7 +34,7 @@ def test_json_has_every_key_and_matches_the_library(capsys, name):
     expected = analyze(p.scenario).to_dict()
     # the units of the scenario's system: SI for the physical toy, "1" for the paper's
     assert data["unit_system"] == p.scenario.units
-    assert data["units"]["v1_mean"] == ("m/s" if name == "toy" else "1")
+    assert data["units"]["v1_mean"] == ("m/s" if p.scenario.units == "SI" else "1")
     for key in RESULT_KEYS:
         if isinstance(expected[key], float):
             assert data[key] == pytest.approx(expected[key], rel=1e-12, abs=1e-15)
