@@ -261,7 +261,11 @@ def test_sympy_expressions_are_the_model(seed):
 
 @pytest.mark.slow
 def test_sympy_form_round_trip_is_the_derivation():
-    """parse_expr of the printed sympy form gives the derived expressions exactly."""
+    """parse_expr of the printed sympy form gives the derived expressions: equal to 45 of 60
+    significant digits at seeded random rational points of all 15 symbols (two different
+    rational functions of these symbols and cos, sin phi agree so closely at a random point
+    only by accident; sp.simplify of the difference, exact, ran for hours on 2 cores)."""
+    import mpmath
     import sympy as sp
 
     from rollerracer.symbolic.codegen import reduced_equations
@@ -269,11 +273,19 @@ def test_sympy_form_round_trip_is_the_derivation():
 
     equations = reduced_equations()  # shared with tests/symbolic/test_codegen.py
     expressions = printing.sympy_expressions()
+    rng = np.random.default_rng(2018)
     for name in ("dv1", "lambda1", "lambda2"):
         # the derivation's v1', lambda_i: {(i, j, k): coefficient of v1^i phi'^j phi''^k}
         derived = sum(coefficient * v1**i * dphi**j * ddphi**k
                       for (i, j, k), coefficient in getattr(equations, name).items())
-        assert sp.simplify(expressions[name] - derived) == 0, name
+        symbols = sorted(expressions[name].free_symbols | derived.free_symbols, key=str)
+        printed_f = sp.lambdify(symbols, expressions[name], "mpmath")
+        derived_f = sp.lambdify(symbols, derived, "mpmath")
+        with mpmath.workdps(60):
+            for _ in range(4):
+                point = [mpmath.mpf(int(n)) / 97 for n in rng.integers(20, 200, len(symbols))]
+                a, b = printed_f(*point), derived_f(*point)
+                assert abs(a - b) <= mpmath.mpf(10) ** -45 * max(abs(a), abs(b), 1), name
 
 
 def test_every_definition_is_used_and_every_name_defined():
