@@ -113,7 +113,7 @@ class Harmonic(PeriodicControl):
     def input_derivatives(self, t: ArrayLike, names: tuple[str, ...]) -> np.ndarray:
         """d(φ, φ', φ'')/d(coefficient) at ``t``, exactly.
 
-        Returns an array of shape (len(names), 3, *t.shape): by alpha (sin, Ω cos, -Ω² sin
+        Returns an array of shape ``(len(names), 3, *t.shape)``: by alpha (sin, Ω cos, -Ω² sin
         of Ωt), by beta (1, 0, 0), by Omega the derivatives of α sin Ωt, α Ω cos Ωt and
         -α Ω² sin Ωt (written out here: the run's right-hand side calls this every step).
         """
@@ -240,7 +240,7 @@ class Fourier(PeriodicControl):
     def input_derivatives(self, t: ArrayLike, names: tuple[str, ...]) -> np.ndarray:
         """d(φ, φ', φ'')/d(coefficient) at ``t``, exactly.
 
-        Returns an array of shape (len(names), 3, *t.shape). With φ(t) = g(Ωt):
+        Returns an array of shape ``(len(names), 3, *t.shape)``. With φ(t) = g(Ωt):
         dφ/dΩ = t φ'/Ω, dφ'/dΩ = (φ' + t φ'')/Ω, dφ''/dΩ = (2 φ'' + t φ^(3))/Ω; each
         harmonic's coefficient enters linearly.
         """
