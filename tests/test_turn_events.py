@@ -48,3 +48,18 @@ def test_events_of_a_run_started_at_t0_are_in_absolute_time():
     assert [e.kind for e in traj.events] == [e.kind for e in local.events]
     np.testing.assert_allclose([e.t for e in traj.events], [e.t + 3.0 for e in local.events],
                                rtol=1e-12)
+
+
+def test_a_horizon_of_more_periods_than_samples_records_no_turns():
+    """Found by the thorough CLI fuzz: t_end = 1e300 on a still gait (the ODE engine runs it)
+    made the period starts an array of 1.6e299 entries (ValueError). Positions a period or
+    more apart say nothing of a period's displacement: no turns are recorded."""
+    from rollerracer.controls import Harmonic
+
+    p = rr.ReducedParams(J1=1.0, J2=1.0, M=1.0, c1=1.0, c2=0.0, delta=0.0, eps=0.0, k1=0.0,
+                         k2=0.0, b1=0.0, b2=0.0)
+    traj = rr.simulate(p, Harmonic(alpha=0.0, Omega=1.0, beta=0.0), 1e300, samples=51,
+                       engine="ode")
+    assert traj.events == ()
+    coarse = rr.simulate(rr.preset("fig4b").scenario, samples=11)  # 11 samples, ~70 periods
+    assert not [e for e in coarse.events if e.kind == "turn"]

@@ -60,13 +60,15 @@ def turns_of_run(t: np.ndarray, x: np.ndarray, y: np.ndarray, period: float,
     the run (t_start: the run's first time), interpolated linearly between the samples.
 
     Returns no turns (and axis None) when the run holds fewer than :data:`MIN_PERIODS`
-    complete periods or P does not move.
+    complete periods, more periods than samples (positions interpolated between samples a
+    period or more apart say nothing about a period's displacement), or P does not move.
     """
     t = np.asarray(t, dtype=float)
     start = float(t[0]) if t_start is None else float(t_start)
-    n = int(math.floor((float(t[-1]) - start) / period + 1e-9))
-    if n < MIN_PERIODS:
+    periods = (float(t[-1]) - start) / period
+    if not (MIN_PERIODS <= periods <= t.size):
         return np.zeros(0), None
+    n = int(math.floor(periods + 1e-9))
     starts = start + np.arange(n + 1) * period
     z = np.interp(starts, t, x) + 1j * np.interp(starts, t, y)
     D = np.diff(z)
