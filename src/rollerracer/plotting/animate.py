@@ -279,17 +279,7 @@ def animate(
         canvas.draw()
         return np.asarray(canvas.buffer_rgba())[..., :3].copy()
 
-    bar = Progress(f"animating {out.name}", len(times), enabled=progress, unit="frame",
-                   leave=False)  # fmt: skip
-    try:
-        with atomic_path(out) as tmp:
-            if suffix == ".gif":
-                _write_gif(tmp, draw, len(times), fps, bar)
-            else:
-                _write_mp4(tmp, draw, len(times), fps, bar, size_px)
-    finally:
-        bar.close()
-    return AnimationResult(path=out, frames=len(times), fps=int(fps), times=times)
+    return _encode(out, suffix, draw, times, fps, size_px, progress)
 
 
 def animate_chain(
@@ -407,17 +397,7 @@ def animate_chain(
         canvas.draw()
         return np.asarray(canvas.buffer_rgba())[..., :3].copy()
 
-    bar = Progress(f"animating {out.name}", len(times), enabled=progress, unit="frame",
-                   leave=False)  # fmt: skip
-    try:
-        with atomic_path(out) as tmp:
-            if suffix == ".gif":
-                _write_gif(tmp, draw, len(times), fps, bar)
-            else:
-                _write_mp4(tmp, draw, len(times), fps, bar, size_px)
-    finally:
-        bar.close()
-    return AnimationResult(path=out, frames=len(times), fps=int(fps), times=times)
+    return _encode(out, suffix, draw, times, fps, size_px, progress)
 
 
 def shared_palette(samples: list[np.ndarray], colours: int = GIF_COLOURS) -> np.ndarray:
@@ -472,3 +452,19 @@ def _write_mp4(tmp: Path, draw, count: int, fps: int, bar, size_px: int) -> None
             bar.update()
     finally:
         writer.close()
+
+
+def _encode(out, suffix: str, draw, times, fps, size_px, progress: bool) -> AnimationResult:
+    """Write the frames ``draw(i)`` to ``out`` (GIF or MP4, atomically) with a progress bar:
+    the one encoder of the racer's and the chain's animations."""
+    bar = Progress(f"animating {out.name}", len(times), enabled=progress, unit="frame",
+                   leave=False)  # fmt: skip
+    try:
+        with atomic_path(out) as tmp:
+            if suffix == ".gif":
+                _write_gif(tmp, draw, len(times), fps, bar)
+            else:
+                _write_mp4(tmp, draw, len(times), fps, bar, size_px)
+    finally:
+        bar.close()
+    return AnimationResult(path=out, frames=len(times), fps=int(fps), times=times)
